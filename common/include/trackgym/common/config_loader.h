@@ -1,0 +1,66 @@
+#pragma once
+// Loading config structs from YAML files plus command-line overrides.
+//
+//   auto cfg = LoadConfig<TrackGymConfig>("configs/basic.yaml", {"transport.domain_id=7"});
+//
+// Order: defaults, then the file, then each override in turn, then
+// Validate(). Any problem throws ConfigError naming key, value and source
+// (the file, or the override as typed). Call from main / construction only.
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "trackgym/common/config_error.h"
+#include "trackgym/common/yaml_archive.h"
+
+namespace trackgym {
+
+// Parses "a.b.c=value" into a YAML map {a: {b: {c: value}}}; the value is
+// read as YAML (so "[1, 2]" is a list). Throws ConfigError when malformed.
+YAML::Node ParseOverride(const std::string& assignment);
+
+// Parses a file into YAML; throws ConfigError for a missing file or bad YAML.
+YAML::Node LoadYamlFile(const std::string& path);
+
+template <typename T>
+void ApplyOverrides(const std::vector<std::string>& overrides, T* config) {
+  for (const auto& assignment : overrides) {
+    YamlReadArchive::ReadStruct(ParseOverride(assignment), "", "--set " + assignment, config);
+  }
+}
+
+template <typename T>
+T LoadConfigFromYaml(const YAML::Node& root, const std::string& source,
+                     const std::vector<std::string>& overrides = {}) {
+  T config;
+  YamlReadArchive::ReadStruct(root, "", source, &config);
+  ApplyOverrides(overrides, &config);
+  try {
+    config.Validate();
+  } catch (const ConfigError& e) {
+    throw e.WithSource(overrides.empty() ? source : source + " with --set overrides");
+  }
+  return config;
+}
+
+template <typename T>
+T LoadConfig(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  return LoadConfigFromYaml<T>(LoadYamlFile(path), path, overrides);
+}
+
+// Defaults plus overrides only (no file).
+template <typename T>
+T LoadConfigDefaults(const std::vector<std::string>& overrides = {}) {
+  return LoadConfigFromYaml<T>(YAML::Node(YAML::NodeType::Map), "defaults", overrides);
+}
+
+template <typename T>
+std::string ConfigToYaml(const T& config) {
+  YAML::Emitter out;
+  out << YamlWriteArchive::WriteStruct(config);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace trackgym

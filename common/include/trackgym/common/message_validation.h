@@ -1,0 +1,46 @@
+#pragma once
+// Structural validation of every TrackGym message a process receives.
+//
+// Each function returns "" for a valid message, else a short, stable reason
+// ("bad schema version", "NaN reward", ...) used as a counter key and in
+// logs. Cheap: sizes and finiteness only, plus a CRC over a weights blob;
+// frames are not decoded (zstd frames are checked by their header).
+
+#include <trackgym/msg/Experience.h>
+#include <trackgym/msg/Sampling.h>
+#include <trackgym/msg/Telemetry.h>
+#include <trackgym/msg/Weights.h>
+
+#include <cstdint>
+#include <string>
+
+namespace trackgym {
+
+struct SequenceLimits {
+  uint32_t max_steps = 1024;
+  uint32_t max_history_frames = 16;
+  uint32_t max_frame_side = 4096;
+  uint32_t max_channels = 4;
+  uint32_t max_vector_dim = 1024;
+  uint32_t max_lstm_size = 65536;
+  uint32_t num_actions = 6;
+};
+
+struct BatchLimits {
+  uint32_t max_batch_size = 4096;
+  uint32_t max_credits = 64;
+};
+
+std::string ValidateFrame(const msg::Frame& frame, const SequenceLimits& limits);
+std::string ValidateSequence(const msg::Sequence& sequence, const SequenceLimits& limits = {});
+// Verifies the checksum too. max_bytes bounds the blob (default 1 GiB).
+std::string ValidateWeights(const msg::Weights& weights, uint64_t max_bytes = uint64_t{1} << 30);
+std::string ValidateSampleRequest(const msg::SampleRequest& request, const BatchLimits& limits = {});
+std::string ValidateSampleBatch(const msg::SampleBatch& batch, const SequenceLimits& limits = {},
+                                const BatchLimits& batch_limits = {});
+std::string ValidatePriorityUpdate(const msg::PriorityUpdate& update,
+                                   const BatchLimits& limits = {});
+std::string ValidateEpisodeResult(const msg::EpisodeResult& result);
+std::string ValidateProcessStatus(const msg::ProcessStatus& status);
+
+}  // namespace trackgym

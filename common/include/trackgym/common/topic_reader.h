@@ -1,0 +1,192 @@
+#pragma once
+// TopicReader<Message>: receives one TrackGym topic into a bounded queue.
+//
+// The DDS listener only takes samples and hands them to the queue; it never
+// blocks. When the queue is full, samples stay in the DDS reader's history,
+// whose resource limits then push back on reliable writers: nothing is lost
+// and memory stays bounded. Take() refills the queue from the history.
+//
+// Every sample passes `validator` first; one it rejects (or one without
+// valid data) is counted by reason, logged (rate-limited) and dropped.
+//
+// Take() may be called from any thread; the listener runs on a DDS thread.
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "trackgym/common/bounded_queue.h"
+#include "trackgym/common/dds_participant.h"
+#include "trackgym/common/status.h"
+#include "trackgym/common/topics.h"
+
+namespace trackgym {
+
+// Returns an empty string for a valid message, else the reason it is not.
+template <typename Message>
+using MessageValidator = std::function<std::string(const Message&)>;
+
+struct ReaderCounters {
+  uint64_t accepted = 0;
+  uint64_t rejected = 0;
+  std::map<std::string, uint64_t> rejected_by_reason;
+};
+
+template <typename Message>
+class TopicReader {
+ public:
+  // Throws std::runtime_error when the profile or the reader cannot be made.
+  TopicReader(std::shared_ptr<DdsParticipant> participant, const TopicSpec& spec,
+              MessageValidator<Message> validator, size_t queue_capacity = 16)
+      : participant_(std::move(participant)),
+        topic_name_(spec.name),
+        validator_(std::move(validator)),
+        queue_(queue_capacity),
+        listener_(this) {
+    namespace dds = eprosima::fastdds::dds;
+    dds::Topic* topic = participant_->GetTopic(
+        spec.name, dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()));
+    dds::DataReaderQos qos;
+    if (participant_->subscriber()->get_datareader_qos_from_profile(spec.reader_profile, qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(std::string("DDS profile '") + spec.reader_profile +
+                               "' missing in " + participant_->profiles_file());
+    }
+    qos.data_sharing().off();
+    reader_ = participant_->subscriber()->create_datareader(
+        topic, qos, &listener_, eprosima::fastdds::dds::StatusMask::data_available());
+    if (reader_ == nullptr) {
+      throw std::runtime_error(std::string("cannot create DDS reader for ") + spec.name);
+    }
+  }
+
+  ~TopicReader() {
+    queue_.Close();
+    {
+      std::lock_guard<std::mutex> lock(drain_mu_);
+      closing_ = true;
+    }
+    reader_->set_listener(nullptr);
+    participant_->subscriber()->delete_datareader(reader_);
+  }
+  TopicReader(const TopicReader&) = delete;
+  TopicReader& operator=(const TopicReader&) = delete;
+
+  // Blocks up to `timeout` for the next valid message (kOk), or returns
+  // kTimeout, or kUnavailable after Close().
+  Status Take(std::chrono::nanoseconds timeout, Message* out) {
+    Status status = queue_.Pop(timeout, out);
+    if (status.ok()) Drain();
+    return status;
+  }
+
+  // Wakes every Take() waiter; later Take() calls return kUnavailable once empty.
+  void Close() { queue_.Close(); }
+
+  size_t matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return static_cast<size_t>(status.current_count);
+  }
+
+  Status WaitForWriters(size_t count, std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (matched_writers() < count) {
+      if (std::chrono::steady_clock::now() >= deadline) {
+        return Status::Timeout(topic_name_ + ": " + std::to_string(matched_writers()) + " of " +
+                               std::to_string(count) + " writers matched");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return Status::Ok();
+  }
+
+  ReaderCounters counters() const {
+    std::lock_guard<std::mutex> lock(counters_mu_);
+    return counters_;
+  }
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(TopicReader* owner) : owner_(owner) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override { owner_->Drain(); }
+
+   private:
+    TopicReader* owner_;
+  };
+
+  // Moves samples from the DDS history into the queue while it has room.
+  //
+  // Called from the listener (a DDS thread that may hold the reader's
+  // internal lock) and from Take(). Blocking on drain_mu_ here could deadlock
+  // against a Take() that holds it while waiting inside take_next_sample, so
+  // a caller that cannot get the lock only flags pending_ and the holder
+  // drains again before it leaves.
+  void Drain() {
+    pending_.store(true);
+    while (pending_.load() && drain_mu_.try_lock()) {
+      pending_.store(false);
+      if (!closing_) TakeWhileRoom();
+      drain_mu_.unlock();
+    }
+  }
+
+  void TakeWhileRoom() {
+    while (!queue_.full()) {
+      Message message;
+      eprosima::fastdds::dds::SampleInfo info;
+      if (reader_->take_next_sample(&message, &info) != ReturnCode_t::RETCODE_OK) return;
+      if (!info.valid_data) continue;  // dispose / unregister notifications
+      const std::string reason = validator_ ? validator_(message) : std::string();
+      if (!reason.empty()) {
+        Reject(reason);
+        continue;
+      }
+      {
+        std::lock_guard<std::mutex> counters_lock(counters_mu_);
+        ++counters_.accepted;
+      }
+      if (!queue_.TryPush(std::move(message))) return;  // closed: shutting down
+    }
+  }
+
+  void Reject(const std::string& reason) {
+    uint64_t count;
+    {
+      std::lock_guard<std::mutex> lock(counters_mu_);
+      ++counters_.rejected;
+      count = ++counters_.rejected_by_reason[reason];
+    }
+    if (count <= 10 || count % 1000 == 0) {
+      spdlog::warn("{}: dropped invalid sample ({}), {} so far for this reason", topic_name_,
+                   reason, count);
+    }
+  }
+
+  std::shared_ptr<DdsParticipant> participant_;
+  std::string topic_name_;
+  MessageValidator<Message> validator_;
+  BoundedQueue<Message> queue_;
+  Listener listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::mutex drain_mu_;
+  std::atomic<bool> pending_{false};
+  bool closing_ = false;  // guarded by drain_mu_
+  mutable std::mutex counters_mu_;
+  ReaderCounters counters_;
+};
+
+}  // namespace trackgym

@@ -1,0 +1,56 @@
+#pragma once
+// The TrackGym topics: name, message type and the XML QoS profiles of their
+// writers and readers (deploy/dds/trackgym_profiles.xml).
+
+#include <trackgym/msg/ExperiencePubSubTypes.h>
+#include <trackgym/msg/SamplingPubSubTypes.h>
+#include <trackgym/msg/TelemetryPubSubTypes.h>
+#include <trackgym/msg/WeightsPubSubTypes.h>
+
+namespace trackgym {
+
+struct TopicSpec {
+  const char* name;
+  const char* writer_profile;
+  const char* reader_profile;
+};
+
+// Message type -> generated TopicDataType.
+template <typename Message>
+struct MessageTraits;
+template <>
+struct MessageTraits<msg::Sequence> { using PubSubType = msg::SequencePubSubType; };
+template <>
+struct MessageTraits<msg::Weights> { using PubSubType = msg::WeightsPubSubType; };
+template <>
+struct MessageTraits<msg::SampleRequest> { using PubSubType = msg::SampleRequestPubSubType; };
+template <>
+struct MessageTraits<msg::SampleBatch> { using PubSubType = msg::SampleBatchPubSubType; };
+template <>
+struct MessageTraits<msg::PriorityUpdate> { using PubSubType = msg::PriorityUpdatePubSubType; };
+template <>
+struct MessageTraits<msg::EpisodeResult> { using PubSubType = msg::EpisodeResultPubSubType; };
+template <>
+struct MessageTraits<msg::ProcessStatus> { using PubSubType = msg::ProcessStatusPubSubType; };
+
+namespace topics {
+// Loss-free bounded streams: RELIABLE, KEEP_ALL, bounded resources → back-pressure.
+inline constexpr TopicSpec kExperience{"trackgym/experience", "stream_writer", "stream_reader"};
+inline constexpr TopicSpec kEpisodeResults{"trackgym/episode_results", "stream_writer",
+                                           "stream_reader"};
+// Latest value for late joiners: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1.
+inline constexpr TopicSpec kWeights{"trackgym/weights", "latest_value_writer",
+                                    "latest_value_reader"};
+// Request / reply between learner and replay server: RELIABLE, VOLATILE, KEEP_ALL.
+inline constexpr TopicSpec kSampleRequests{"trackgym/sample_requests", "request_reply_writer",
+                                           "request_reply_reader"};
+inline constexpr TopicSpec kSampleBatches{"trackgym/sample_batches", "request_reply_writer",
+                                          "request_reply_reader"};
+inline constexpr TopicSpec kPriorityUpdates{"trackgym/priority_updates", "request_reply_writer",
+                                            "request_reply_reader"};
+// Heartbeats: the newest status of each process, late joiners included.
+inline constexpr TopicSpec kStatus{"trackgym/status", "latest_value_writer",
+                                   "latest_value_reader"};
+}  // namespace topics
+
+}  // namespace trackgym

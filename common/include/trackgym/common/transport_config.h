@@ -1,0 +1,43 @@
+#pragma once
+// TransportConfig: how a process joins the TrackGym DDS domain.
+
+#include <string>
+#include <vector>
+
+namespace trackgym {
+
+struct TransportConfig {
+  // DDS domain; processes only see each other within one domain. 0..232.
+  int domain_id = 0;
+  // Fast DDS XML profiles with the QoS of every TrackGym topic. Empty: the
+  // installed deploy/dds/trackgym_profiles.xml (or $TRACKGYM_DDS_PROFILES).
+  std::string profiles_file;
+  // "host:port" of a Fast DDS discovery server (`fastdds discovery`). Empty:
+  // $ROS_DISCOVERY_SERVER if set, else multicast discovery on the LAN.
+  std::string discovery_server;
+  // Unicast addresses to contact directly where multicast does not reach.
+  std::vector<std::string> initial_peers;
+  // Shared-memory transport between processes on one host. The 512 KB default
+  // of Fast DDS is too small for experience samples: 32 MB gave ~10k msg/s of 60 KB.
+  bool shared_memory = true;
+  int shm_segment_mb = 32;
+  // UDP socket buffers; large samples across hosts need 4 MB or UDP drops.
+  int udp_buffer_kb = 4096;
+  // How long a write may wait for reader space (back-pressure) in total.
+  double write_timeout_s = 10.0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("domain_id", &domain_id);
+    a->Visit("profiles_file", &profiles_file);
+    a->Visit("discovery_server", &discovery_server);
+    a->Visit("initial_peers", &initial_peers);
+    a->Visit("shared_memory", &shared_memory);
+    a->Visit("shm_segment_mb", &shm_segment_mb);
+    a->Visit("udp_buffer_kb", &udp_buffer_kb);
+    a->Visit("write_timeout_s", &write_timeout_s);
+  }
+  void Validate() const;
+};
+
+}  // namespace trackgym

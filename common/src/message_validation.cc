@@ -1,0 +1,172 @@
+#include "trackgym/common/message_validation.h"
+
+#include <trackgym/msg/Common.h>
+#include <zstd.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "trackgym/common/checksum.h"
+#include "trackgym/common/wire_enums.h"
+
+namespace trackgym {
+
+namespace {
+
+constexpr const char* kBadSchema = "bad schema version";
+
+template <typename Container>
+bool AllFinite(const Container& values) {
+  return std::all_of(values.begin(), values.end(), [](auto v) { return std::isfinite(v); });
+}
+
+bool SameShape(const msg::Frame& a, const msg::Frame& b) {
+  return a.dtype() == b.dtype() && a.height() == b.height() && a.width() == b.width() &&
+         a.channels() == b.channels();
+}
+
+// All frames valid and of one shape; `expected` frames (or 0 when allowed).
+std::string ValidateFrameStream(const std::vector<msg::Frame>& frames, size_t expected,
+                                bool may_be_empty, const char* name,
+                                const SequenceLimits& limits) {
+  if (frames.empty() && may_be_empty) return "";
+  if (frames.size() != expected) return std::string("wrong number of ") + name;
+  for (const auto& frame : frames) {
+    if (auto reason = ValidateFrame(frame, limits); !reason.empty()) return reason;
+    if (!SameShape(frame, frames.front())) return std::string("inconsistent ") + name + " shape";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ValidateFrame(const msg::Frame& frame, const SequenceLimits& limits) {
+  if (frame.codec() > kMaxFrameCodec) return "unknown frame codec";
+  const size_t element = FrameDtypeSize(frame.dtype());
+  if (element == 0) return "unknown frame dtype";
+  if (frame.height() == 0 || frame.width() == 0 || frame.channels() == 0 ||
+      frame.height() > limits.max_frame_side || frame.width() > limits.max_frame_side ||
+      frame.channels() > limits.max_channels) {
+    return "bad frame shape";
+  }
+  const size_t raw = size_t{frame.height()} * frame.width() * frame.channels() * element;
+  if (frame.raw_size() != raw) return "frame raw_size does not match shape";
+  if (static_cast<FrameCodec>(frame.codec()) == FrameCodec::kRaw) {
+    if (frame.data().size() != raw) return "raw frame length does not match shape";
+  } else {
+    const auto content =
+        ZSTD_getFrameContentSize(frame.data().data(), frame.data().size());
+    if (content == ZSTD_CONTENTSIZE_ERROR || content == ZSTD_CONTENTSIZE_UNKNOWN) {
+      return "corrupt zstd frame";
+    }
+    if (content != raw) return "zstd frame size does not match shape";
+  }
+  return "";
+}
+
+std::string ValidateSequence(const msg::Sequence& s, const SequenceLimits& limits) {
+  if (s.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  const size_t steps = s.num_steps();
+  if (steps == 0 || steps > limits.max_steps) return "bad num_steps";
+  if (s.history_frames() > limits.max_history_frames) return "bad history_frames";
+  if (s.lstm_h().size() != s.lstm_c().size() || s.lstm_h().size() > limits.max_lstm_size) {
+    return "bad lstm state size";
+  }
+  if (!AllFinite(s.lstm_h()) || !AllFinite(s.lstm_c())) return "non-finite lstm state";
+  const size_t frames = s.history_frames() + steps + 1;
+  if (auto r = ValidateFrameStream(s.depth_frames(), frames, false, "depth frames", limits);
+      !r.empty()) {
+    return r;
+  }
+  if (auto r = ValidateFrameStream(s.rgb_frames(), frames, true, "rgb frames", limits);
+      !r.empty()) {
+    return r;
+  }
+  if (s.vector_dim() > limits.max_vector_dim) return "bad vector_dim";
+  if (s.vector_obs().size() != (steps + 1) * s.vector_dim()) return "wrong vector_obs length";
+  if (!AllFinite(s.vector_obs())) return "non-finite vector observation";
+  if (s.actions().size() != steps) return "wrong actions length";
+  if (s.rewards().size() != steps) return "wrong rewards length";
+  if (s.discounts().size() != steps) return "wrong discounts length";
+  if (s.step_end().size() != steps) return "wrong step_end length";
+  for (auto a : s.actions()) {
+    if (a >= limits.num_actions) return "action out of range";
+  }
+  if (!AllFinite(s.rewards())) return "NaN or infinite reward";
+  for (auto d : s.discounts()) {
+    if (!(d >= 0.0f && d <= 1.0f)) return "discount outside [0, 1]";
+  }
+  for (auto e : s.step_end()) {
+    if (e > kMaxStepEnd) return "unknown step_end value";
+  }
+  if (!std::isfinite(s.initial_priority()) || s.initial_priority() < 0) {
+    return "bad initial priority";
+  }
+  return "";
+}
+
+std::string ValidateWeights(const msg::Weights& w, uint64_t max_bytes) {
+  if (w.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (w.dtype() > kMaxBlobDtype) return "unknown blob dtype";
+  if (w.blob().size() > max_bytes) return "weights blob too large";
+  const size_t element = static_cast<BlobDtype>(w.dtype()) == BlobDtype::kFloat16 ? 2 : 4;
+  if (w.blob().size() != w.num_elements() * element) return "blob length does not match num_elements";
+  if (w.architecture().empty()) return "missing architecture";
+  if (Crc32(w.blob().data(), w.blob().size()) != w.checksum()) return "weights checksum mismatch";
+  return "";
+}
+
+std::string ValidateSampleRequest(const msg::SampleRequest& r, const BatchLimits& limits) {
+  if (r.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (r.learner_id().empty()) return "missing learner_id";
+  if (r.batch_size() == 0 || r.batch_size() > limits.max_batch_size) return "bad batch_size";
+  if (r.credits() == 0 || r.credits() > limits.max_credits) return "bad credits";
+  return "";
+}
+
+std::string ValidateSampleBatch(const msg::SampleBatch& b, const SequenceLimits& limits,
+                                const BatchLimits& batch_limits) {
+  if (b.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (b.learner_id().empty()) return "missing learner_id";
+  const size_t n = b.keys().size();
+  if (n == 0 || n > batch_limits.max_batch_size) return "bad batch size";
+  if (b.probabilities().size() != n || b.sequences().size() != n) {
+    return "keys, probabilities and sequences differ in length";
+  }
+  for (double p : b.probabilities()) {
+    if (!(p > 0.0 && p <= 1.0)) return "probability outside (0, 1]";
+  }
+  if (b.table_size() == 0) return "zero table_size";
+  for (const auto& s : b.sequences()) {
+    if (auto reason = ValidateSequence(s, limits); !reason.empty()) return "sequence: " + reason;
+  }
+  return "";
+}
+
+std::string ValidatePriorityUpdate(const msg::PriorityUpdate& u, const BatchLimits& limits) {
+  if (u.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (u.keys().size() != u.priorities().size()) return "keys and priorities differ in length";
+  if (u.keys().size() > limits.max_batch_size) return "too many keys";
+  for (double p : u.priorities()) {
+    if (!std::isfinite(p) || p < 0) return "bad priority";
+  }
+  return "";
+}
+
+std::string ValidateEpisodeResult(const msg::EpisodeResult& r) {
+  if (r.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (!std::isfinite(r.episode_return())) return "non-finite return";
+  if (r.termination() > kMaxTermination) return "unknown termination";
+  return "";
+}
+
+std::string ValidateProcessStatus(const msg::ProcessStatus& s) {
+  if (s.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (s.role().empty() || s.instance().empty()) return "missing role or instance";
+  for (const auto& c : s.counters()) {
+    if (c.name().empty()) return "unnamed counter";
+  }
+  return "";
+}
+
+}  // namespace trackgym

@@ -1,0 +1,12 @@
+#include "trackgym/common/trackgym_config.h"
+
+#include "trackgym/common/config_error.h"
+
+namespace trackgym {
+
+void TrackGymConfig::Validate() const {
+  ValidateSection("transport", transport);
+  ValidateSection("logging", logging);
+}
+
+}  // namespace trackgym

@@ -1,0 +1,36 @@
+include(GoogleTest)
+
+# Test support shared by every test binary.
+add_library(trackgym_test_support STATIC
+  support/child_process.cc
+  support/log_guard.cc
+  support/sample_messages.cc)
+target_include_directories(trackgym_test_support PUBLIC support)
+target_link_libraries(trackgym_test_support PUBLIC trackgym_common GTest::gtest)
+trackgym_strict_warnings(trackgym_test_support)
+
+# Unit tests of common/ (no DDS traffic).
+add_executable(common_tests
+  common/bounded_queue_test.cc
+  common/config_test.cc
+  common/frame_codec_test.cc
+  common/message_validation_test.cc)
+target_link_libraries(common_tests PRIVATE trackgym_test_support GTest::gtest_main)
+trackgym_strict_warnings(common_tests)
+gtest_discover_tests(common_tests TEST_PREFIX "common." DISCOVERY_TIMEOUT 60)
+
+# Multi-process transport tests: the test process and dds_peer processes.
+add_executable(dds_peer dds/dds_peer.cc)
+target_link_libraries(dds_peer PRIVATE trackgym_test_support CLI11::CLI11)
+trackgym_strict_warnings(dds_peer)
+
+find_program(FAST_DISCOVERY_SERVER fast-discovery-server REQUIRED)
+add_executable(transport_tests dds/transport_test.cc)
+target_include_directories(transport_tests PRIVATE dds)
+target_compile_definitions(transport_tests PRIVATE
+  DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER}")
+target_link_libraries(transport_tests PRIVATE trackgym_test_support GTest::gtest_main)
+add_dependencies(transport_tests dds_peer)
+trackgym_strict_warnings(transport_tests)
+gtest_discover_tests(transport_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300)

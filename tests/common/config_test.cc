@@ -1,0 +1,209 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "child_process.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/common/trackgym_config.h"
+
+namespace trackgym {
+namespace {
+
+using testing::TempDir;
+
+// Every supported field type, nested, with defaults.
+struct Inner {
+  double gain = 0.25;
+  std::vector<int> sizes{32, 64};
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("gain", &gain);
+    a->Visit("sizes", &sizes);
+  }
+  void Validate() const { ConfigCheck(gain > 0, "gain", std::to_string(gain), "must be > 0"); }
+};
+
+struct Outer {
+  bool enabled = true;
+  int count = 3;
+  uint64_t big = 1ull << 40;
+  float ratio = 0.1f;
+  std::string name = "basic";
+  std::vector<std::string> tags{"a", "b"};
+  Inner inner;
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("enabled", &enabled);
+    a->Visit("count", &count);
+    a->Visit("big", &big);
+    a->Visit("ratio", &ratio);
+    a->Visit("name", &name);
+    a->Visit("tags", &tags);
+    a->Visit("inner", &inner);
+  }
+  void Validate() const { ValidateSection("inner", inner); }
+};
+
+class ConfigTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& text) {
+    const std::string path = dir_.path() + "/config" + std::to_string(files_++) + ".yaml";
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  // Loads `text` as TrackGymConfig and returns the error it must raise.
+  ConfigError LoadError(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    const std::string path = Write(text);
+    try {
+      LoadConfig<TrackGymConfig>(path, overrides);
+    } catch (const ConfigError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no error for:\n" << text;
+    return ConfigError("", "", "");
+  }
+
+  TempDir dir_;
+  int files_ = 0;
+};
+
+TEST_F(ConfigTest, EmptyFileGivesDefaults) {
+  const auto config = LoadConfig<TrackGymConfig>(Write(""));
+  EXPECT_EQ(config.transport.domain_id, 0);
+  EXPECT_EQ(config.transport.shm_segment_mb, 32);
+  EXPECT_EQ(config.logging.level, "info");
+}
+
+TEST_F(ConfigTest, FileValuesOverrideDefaultsAndTheRestStay) {
+  const auto config = LoadConfig<TrackGymConfig>(
+      Write("transport:\n  domain_id: 42\n  initial_peers: [10.0.0.2, hostb]\n"));
+  EXPECT_EQ(config.transport.domain_id, 42);
+  EXPECT_EQ(config.transport.initial_peers, (std::vector<std::string>{"10.0.0.2", "hostb"}));
+  EXPECT_EQ(config.transport.udp_buffer_kb, 4096);
+}
+
+TEST_F(ConfigTest, WriteThenReadGivesEqualConfig) {
+  Outer original;
+  original.enabled = false;
+  original.count = -17;
+  original.big = 123456789012345ull;
+  original.ratio = 0.3f;
+  original.name = "with: colon and 'quotes'";
+  original.tags = {};
+  original.inner.gain = 1.0 / 3.0;
+  original.inner.sizes = {1, 2, 3};
+  const std::string yaml = ConfigToYaml(original);
+  const Outer loaded = LoadConfigFromYaml<Outer>(YAML::Load(yaml), "round trip");
+  EXPECT_EQ(loaded.enabled, original.enabled);
+  EXPECT_EQ(loaded.count, original.count);
+  EXPECT_EQ(loaded.big, original.big);
+  EXPECT_EQ(loaded.ratio, original.ratio);
+  EXPECT_EQ(loaded.name, original.name);
+  EXPECT_EQ(loaded.tags, original.tags);
+  EXPECT_EQ(loaded.inner.gain, original.inner.gain);  // bit-exact: 17 significant digits
+  EXPECT_EQ(loaded.inner.sizes, original.inner.sizes);
+  EXPECT_EQ(ConfigToYaml(loaded), yaml);
+}
+
+TEST_F(ConfigTest, WrittenDefaultsOfTheRealConfigLoadBack) {
+  const TrackGymConfig defaults;
+  const std::string path = Write(ConfigToYaml(defaults));
+  EXPECT_EQ(ConfigToYaml(LoadConfig<TrackGymConfig>(path)), ConfigToYaml(defaults));
+}
+
+TEST_F(ConfigTest, UnknownKeyNamesKeyAndFile) {
+  const ConfigError e = LoadError("transport:\n  domian_id: 3\n");
+  EXPECT_EQ(e.key(), "transport.domian_id");
+  EXPECT_EQ(e.value(), "3");
+  EXPECT_NE(e.source().find(".yaml"), std::string::npos);
+  EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
+  EXPECT_NE(std::string(e.what()).find("domain_id"), std::string::npos) << "lists the known keys";
+}
+
+TEST_F(ConfigTest, UnknownTopLevelSection) {
+  EXPECT_EQ(LoadError("transprot:\n  domain_id: 3\n").key(), "transprot");
+}
+
+TEST_F(ConfigTest, WrongTypeNamesKeyAndValue) {
+  const ConfigError e = LoadError("transport:\n  domain_id: abc\n");
+  EXPECT_EQ(e.key(), "transport.domain_id");
+  EXPECT_EQ(e.value(), "abc");
+  EXPECT_EQ(e.reason(), "expected an integer");
+  EXPECT_EQ(LoadError("transport:\n  shared_memory: maybe\n").reason(), "expected true or false");
+  EXPECT_EQ(LoadError("transport:\n  write_timeout_s: soon\n").reason(), "expected a number");
+  EXPECT_EQ(LoadError("transport:\n  initial_peers: hostb\n").reason(), "expected a list");
+  EXPECT_EQ(LoadError("transport:\n  profiles_file: [a]\n").reason(), "expected a string");
+  EXPECT_EQ(LoadError("transport: 5\n").reason(), "expected a map of keys");
+}
+
+TEST_F(ConfigTest, IntegerOutOfRangeForItsType) {
+  const ConfigError e = LoadError("transport:\n  domain_id: 99999999999\n");
+  EXPECT_EQ(e.key(), "transport.domain_id");
+  EXPECT_EQ(e.reason(), "integer out of range for this key");
+}
+
+TEST_F(ConfigTest, ValidateNamesKeyValueAndFile) {
+  const ConfigError e = LoadError("transport:\n  domain_id: 500\n");
+  EXPECT_EQ(e.key(), "transport.domain_id");
+  EXPECT_EQ(e.value(), "500");
+  EXPECT_NE(e.source().find(".yaml"), std::string::npos);
+  EXPECT_EQ(LoadError("logging:\n  level: loud\n").key(), "logging.level");
+  EXPECT_EQ(LoadError("transport:\n  discovery_server: nohostport\n").key(),
+            "transport.discovery_server");
+  EXPECT_EQ(LoadError("transport:\n  shm_segment_mb: 0\n").key(), "transport.shm_segment_mb");
+}
+
+TEST_F(ConfigTest, NestedValidateErrorsArePrefixed) {
+  try {
+    LoadConfigFromYaml<Outer>(YAML::Load("inner: {gain: -1}"), "inline");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "inner.gain");
+    EXPECT_EQ(e.source(), "inline");
+  }
+}
+
+TEST_F(ConfigTest, ListElementErrorsNameTheIndex) {
+  try {
+    LoadConfigFromYaml<Outer>(YAML::Load("inner: {sizes: [1, x, 3]}"), "inline");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "inner.sizes[1]");
+    EXPECT_EQ(e.value(), "x");
+  }
+}
+
+TEST_F(ConfigTest, MissingFileAndBrokenYamlAreReported) {
+  try {
+    LoadConfig<TrackGymConfig>(dir_.path() + "/absent.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.reason(), "config file not found");
+    EXPECT_NE(e.source().find("absent.yaml"), std::string::npos);
+  }
+  EXPECT_NE(LoadError("transport: [unclosed\n").reason().find("not valid YAML"), std::string::npos);
+}
+
+TEST_F(ConfigTest, OverridesApplyAfterTheFile) {
+  const auto config = LoadConfig<TrackGymConfig>(
+      Write("transport:\n  domain_id: 4\n"),
+      {"transport.domain_id=12", "transport.initial_peers=[a, b]", "logging.level=debug"});
+  EXPECT_EQ(config.transport.domain_id, 12);
+  EXPECT_EQ(config.transport.initial_peers, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(config.logging.level, "debug");
+}
+
+TEST_F(ConfigTest, BadOverridesNameTheOverride) {
+  const ConfigError unknown = LoadError("", {"transport.domainid=3"});
+  EXPECT_EQ(unknown.key(), "transport.domainid");
+  EXPECT_EQ(unknown.source(), "--set transport.domainid=3");
+  EXPECT_EQ(LoadError("", {"transport.domain_id"}).source(), "--set");
+  EXPECT_EQ(LoadError("", {"transport..domain_id=1"}).reason(), "empty component in key path");
+  const ConfigError invalid = LoadError("", {"transport.domain_id=900"});
+  EXPECT_EQ(invalid.key(), "transport.domain_id");
+  EXPECT_NE(invalid.source().find("--set"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trackgym

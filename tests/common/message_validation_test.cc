@@ -1,0 +1,134 @@
+#include "trackgym/common/message_validation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "sample_messages.h"
+
+namespace trackgym {
+namespace {
+
+using testing::MakeEpisodeResult;
+using testing::MakePriorityUpdate;
+using testing::MakeSampleBatch;
+using testing::MakeSampleRequest;
+using testing::MakeSequence;
+using testing::MakeWeights;
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+struct SequenceCase {
+  const char* name;
+  std::function<void(msg::Sequence&)> corrupt;
+  const char* reason;
+};
+
+class SequenceValidationTest : public ::testing::TestWithParam<SequenceCase> {};
+
+TEST(SequenceValidation, GeneratedSequencesAreValid) {
+  for (uint64_t i = 0; i < 20; ++i) EXPECT_EQ(ValidateSequence(MakeSequence(1, i)), "") << i;
+  testing::SequenceShape no_rgb;
+  no_rgb.rgb = false;
+  EXPECT_EQ(ValidateSequence(MakeSequence(1, 0, no_rgb)), "");
+}
+
+TEST_P(SequenceValidationTest, RejectsWithReason) {
+  msg::Sequence s = MakeSequence(1, 3);
+  GetParam().corrupt(s);
+  EXPECT_EQ(ValidateSequence(s), GetParam().reason);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corruptions, SequenceValidationTest,
+    ::testing::Values(
+        SequenceCase{"schema", [](auto& s) { s.schema_version(99); }, "bad schema version"},
+        SequenceCase{"zero_steps", [](auto& s) { s.num_steps(0); }, "bad num_steps"},
+        SequenceCase{"steps_vs_frames", [](auto& s) { s.num_steps(s.num_steps() + 1); },
+                     "wrong number of depth frames"},
+        SequenceCase{"frame_shape", [](auto& s) { s.depth_frames()[1].height(5); },
+                     "frame raw_size does not match shape"},
+        SequenceCase{"inconsistent_shape",
+                     [](auto& s) {
+                       auto& f = s.rgb_frames()[4];
+                       f.height(static_cast<uint16_t>(f.height() * 2));
+                       f.width(static_cast<uint16_t>(f.width() / 2));
+                     },
+                     "inconsistent rgb frames shape"},
+        SequenceCase{"zstd_size", [](auto& s) { s.depth_frames()[0].data().resize(3); },
+                     "corrupt zstd frame"},
+        SequenceCase{"codec", [](auto& s) { s.depth_frames()[0].codec(7); }, "unknown frame codec"},
+        SequenceCase{"dtype", [](auto& s) { s.depth_frames()[0].dtype(9); }, "unknown frame dtype"},
+        SequenceCase{"rgb_count", [](auto& s) { s.rgb_frames().pop_back(); },
+                     "wrong number of rgb frames"},
+        SequenceCase{"vector_len", [](auto& s) { s.vector_obs().pop_back(); },
+                     "wrong vector_obs length"},
+        SequenceCase{"vector_nan", [](auto& s) { s.vector_obs()[3] = kNaN; },
+                     "non-finite vector observation"},
+        SequenceCase{"actions_len", [](auto& s) { s.actions().push_back(0); },
+                     "wrong actions length"},
+        SequenceCase{"action_range", [](auto& s) { s.actions()[0] = 6; }, "action out of range"},
+        SequenceCase{"rewards_len", [](auto& s) { s.rewards().pop_back(); },
+                     "wrong rewards length"},
+        SequenceCase{"reward_nan", [](auto& s) { s.rewards()[0] = kNaN; },
+                     "NaN or infinite reward"},
+        SequenceCase{"reward_inf",
+                     [](auto& s) { s.rewards()[0] = std::numeric_limits<float>::infinity(); },
+                     "NaN or infinite reward"},
+        SequenceCase{"discount", [](auto& s) { s.discounts()[0] = 1.5f; },
+                     "discount outside [0, 1]"},
+        SequenceCase{"step_end", [](auto& s) { s.step_end()[0] = 3; }, "unknown step_end value"},
+        SequenceCase{"lstm_size", [](auto& s) { s.lstm_c().pop_back(); }, "bad lstm state size"},
+        SequenceCase{"lstm_nan", [](auto& s) { s.lstm_h()[0] = kNaN; }, "non-finite lstm state"},
+        SequenceCase{"priority", [](auto& s) { s.initial_priority(-1); }, "bad initial priority"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(WeightsValidation, ChecksumAndSizesAreVerified) {
+  msg::Weights w = MakeWeights(1, 2, 1000);
+  EXPECT_EQ(ValidateWeights(w), "");
+  w.blob()[17] ^= 1;
+  EXPECT_EQ(ValidateWeights(w), "weights checksum mismatch");
+  w = MakeWeights(1, 2, 1000);
+  w.num_elements(999);
+  EXPECT_EQ(ValidateWeights(w), "blob length does not match num_elements");
+  w = MakeWeights(1, 2, 1000);
+  w.schema_version(0);
+  EXPECT_EQ(ValidateWeights(w), "bad schema version");
+  w = MakeWeights(1, 2, 1000);
+  EXPECT_EQ(ValidateWeights(w, 100), "weights blob too large");
+}
+
+TEST(SamplingValidation, RequestsBatchesAndPriorityUpdates) {
+  EXPECT_EQ(ValidateSampleRequest(MakeSampleRequest(1, 1)), "");
+  auto request = MakeSampleRequest(1, 1);
+  request.batch_size(0);
+  EXPECT_EQ(ValidateSampleRequest(request), "bad batch_size");
+
+  EXPECT_EQ(ValidateSampleBatch(MakeSampleBatch(1, 1)), "");
+  auto batch = MakeSampleBatch(1, 1);
+  batch.probabilities()[0] = 0;
+  EXPECT_EQ(ValidateSampleBatch(batch), "probability outside (0, 1]");
+  batch = MakeSampleBatch(1, 1);
+  batch.sequences()[2].rewards()[0] = kNaN;
+  EXPECT_EQ(ValidateSampleBatch(batch), "sequence: NaN or infinite reward");
+  batch = MakeSampleBatch(1, 1);
+  batch.keys().pop_back();
+  EXPECT_EQ(ValidateSampleBatch(batch), "keys, probabilities and sequences differ in length");
+
+  EXPECT_EQ(ValidatePriorityUpdate(MakePriorityUpdate(1, 1)), "");
+  auto update = MakePriorityUpdate(1, 1);
+  update.priorities()[0] = std::nan("");
+  EXPECT_EQ(ValidatePriorityUpdate(update), "bad priority");
+}
+
+TEST(TelemetryValidation, EpisodeResults) {
+  EXPECT_EQ(ValidateEpisodeResult(MakeEpisodeResult(1, 1)), "");
+  auto result = MakeEpisodeResult(1, 1);
+  result.termination(42);
+  EXPECT_EQ(ValidateEpisodeResult(result), "unknown termination");
+}
+
+}  // namespace
+}  // namespace trackgym

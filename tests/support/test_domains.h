@@ -1,0 +1,13 @@
+#pragma once
+// DDS domain ids owned by each test, so that parallel ctest runs never see
+// each other's traffic (Fast DDS allows 0..232). Keep them unique.
+
+namespace trackgym::testing::domains {
+inline constexpr int kMessageTypesBase = 150;  // 150..156, one per message kind
+inline constexpr int kLateJoinerWeights = 160;
+inline constexpr int kExperienceStream = 161;
+inline constexpr int kMalformed = 162;
+inline constexpr int kCleanShutdown = 163;
+inline constexpr int kDiscoveryServer = 164;
+inline constexpr int kSignalStop = 165;
+}  // namespace trackgym::testing::domains
