@@ -31,12 +31,12 @@ set(TRACKGYM_SOURCE_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
 add_subdirectory(idl)
 add_subdirectory(common)
 
-if(TRACKGYM_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
-
+# Benchmarks reuse the tests' message generators, so they need the tests.
 if(TRACKGYM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  if(TRACKGYM_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
 endif()

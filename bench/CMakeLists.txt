@@ -1,0 +1,4 @@
+# Benchmarks: print figures; never part of the test suite.
+add_executable(dds_throughput dds_throughput.cc)
+target_link_libraries(dds_throughput PRIVATE trackgym_test_support CLI11::CLI11)
+trackgym_strict_warnings(dds_throughput)
