@@ -51,6 +51,8 @@ struct KindCase {
   int domain;
 };
 
+void PrintTo(const KindCase& c, std::ostream* os) { *os << c.kind; }
+
 class MessageTypesTest : public TrackGymTest, public ::testing::WithParamInterface<KindCase> {};
 
 template <typename Message>
