@@ -30,6 +30,8 @@ set(TRACKGYM_SOURCE_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
 
 add_subdirectory(idl)
 add_subdirectory(common)
+add_subdirectory(actor)
+add_subdirectory(configs)
 
 # Benchmarks reuse the tests' message generators, so they need the tests.
 if(TRACKGYM_BUILD_TESTS)

@@ -10,7 +10,6 @@ add_library(trackgym_common STATIC
   src/logging_config.cc
   src/message_validation.cc
   src/status.cc
-  src/trackgym_config.cc
   src/transport_config.cc
   src/wire_enums.cc
   src/yaml_archive.cc)

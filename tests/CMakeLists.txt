@@ -15,7 +15,7 @@ add_executable(common_tests
   common/config_test.cc
   common/frame_codec_test.cc
   common/message_validation_test.cc)
-target_link_libraries(common_tests PRIVATE trackgym_test_support GTest::gtest_main)
+target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_config GTest::gtest_main)
 trackgym_strict_warnings(common_tests)
 gtest_discover_tests(common_tests TEST_PREFIX "common." DISCOVERY_TIMEOUT 60)
 
@@ -34,3 +34,13 @@ add_dependencies(transport_tests dds_peer)
 trackgym_strict_warnings(transport_tests)
 gtest_discover_tests(transport_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300)
+
+# Simulator tests (real ODE and OSMesa).
+add_executable(sim_tests
+  sim/camera_test.cc
+  sim/env_test.cc
+  sim/flight_test.cc
+  sim/reward_test.cc)
+target_link_libraries(sim_tests PRIVATE trackgym_test_support trackgym_sim GTest::gtest_main)
+trackgym_strict_warnings(sim_tests)
+gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

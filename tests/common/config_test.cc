@@ -4,7 +4,7 @@
 
 #include "child_process.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/common/trackgym_config.h"
+#include "trackgym/config/trackgym_config.h"
 
 namespace trackgym {
 namespace {

@@ -4,17 +4,20 @@
 
 #include "trackgym/common/logging_config.h"
 #include "trackgym/common/transport_config.h"
+#include "trackgym/sim/env_config.h"
 
 namespace trackgym {
 
 struct TrackGymConfig {
   TransportConfig transport;
   LoggingConfig logging;
+  sim::EnvConfig env;
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("transport", &transport);
     a->Visit("logging", &logging);
+    a->Visit("env", &env);
   }
   void Validate() const;
 };

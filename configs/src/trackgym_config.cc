@@ -1,4 +1,4 @@
-#include "trackgym/common/trackgym_config.h"
+#include "trackgym/config/trackgym_config.h"
 
 #include "trackgym/common/config_error.h"
 
@@ -7,6 +7,7 @@ namespace trackgym {
 void TrackGymConfig::Validate() const {
   ValidateSection("transport", transport);
   ValidateSection("logging", logging);
+  ValidateSection("env", env);
 }
 
 }  // namespace trackgym

@@ -1,0 +1,226 @@
+#pragma once
+// EnvConfig: everything that defines a TrackGym environment, as plain
+// structs with defaults (the `env` section of a run's YAML file).
+//
+// Defaults and why:
+// - physics at 500 Hz (dt 2 ms) with a ~1 kg quadrotor (F450-class inertia,
+//   6.5 N per rotor: thrust/weight 2.65, 20 ms motor lag);
+// - each action is held for 0.5 s: forward/backward at 2 m/s (1 m per step),
+//   up/down at 1 m/s, yaw at the paper's 30°/s (15° per step). At level 0 the
+//   target is 6–12 m ahead, ~10–25 steps away; at the top curriculum level
+//   up to ~60 m and behind the agent: 60–150 steps, the range of the paper's
+//   successful interceptions (32–127 steps);
+// - a 300-step time limit (the reference code had none).
+
+#include <string>
+
+namespace trackgym::sim {
+
+struct PhysicsConfig {
+  double dt = 0.002;  // s; ODE step and controller rate
+  template <typename A> void Serialize(A* a) { a->Visit("dt", &dt); }
+  void Validate() const;
+};
+
+struct QuadrotorConfig {
+  double mass = 1.0;                    // kg
+  double arm_length = 0.17;             // m, centre to rotor
+  double inertia_xx = 0.0082;           // kg m²
+  double inertia_yy = 0.0082;
+  double inertia_zz = 0.0149;
+  double max_rotor_thrust = 6.5;        // N per rotor
+  double motor_time_constant = 0.02;    // s, first-order lag
+  double yaw_torque_coefficient = 0.016;  // N m of reaction torque per N of thrust
+  double linear_drag = 0.25;            // N per m/s
+  double angular_drag = 0.002;          // N m per rad/s
+  double collision_radius = 0.3;        // m, sphere used for collisions
+  template <typename A> void Serialize(A* a) {
+    a->Visit("mass", &mass);
+    a->Visit("arm_length", &arm_length);
+    a->Visit("inertia_xx", &inertia_xx);
+    a->Visit("inertia_yy", &inertia_yy);
+    a->Visit("inertia_zz", &inertia_zz);
+    a->Visit("max_rotor_thrust", &max_rotor_thrust);
+    a->Visit("motor_time_constant", &motor_time_constant);
+    a->Visit("yaw_torque_coefficient", &yaw_torque_coefficient);
+    a->Visit("linear_drag", &linear_drag);
+    a->Visit("angular_drag", &angular_drag);
+    a->Visit("collision_radius", &collision_radius);
+  }
+  void Validate() const;
+};
+
+struct ControllerConfig {
+  double velocity_gain_xy = 2.5;  // 1/s: acceleration per m/s of velocity error
+  double velocity_gain_z = 4.0;
+  double max_accel_xy = 5.0;      // m/s²
+  double max_tilt_deg = 35.0;
+  double attitude_gain = 8.0;     // 1/s: body rate per rad of attitude error
+  double yaw_gain = 3.0;          // 1/s
+  double rate_gain_xy = 18.0;     // 1/s: angular acceleration per rad/s of rate error
+  double rate_gain_z = 8.0;
+  template <typename A> void Serialize(A* a) {
+    a->Visit("velocity_gain_xy", &velocity_gain_xy);
+    a->Visit("velocity_gain_z", &velocity_gain_z);
+    a->Visit("max_accel_xy", &max_accel_xy);
+    a->Visit("max_tilt_deg", &max_tilt_deg);
+    a->Visit("attitude_gain", &attitude_gain);
+    a->Visit("yaw_gain", &yaw_gain);
+    a->Visit("rate_gain_xy", &rate_gain_xy);
+    a->Visit("rate_gain_z", &rate_gain_z);
+  }
+  void Validate() const;
+};
+
+struct ActionConfig {
+  double control_period_s = 0.5;  // each action is held this long
+  double forward_speed = 2.0;     // m/s
+  double backward_speed = 2.0;
+  double vertical_speed = 1.0;
+  double yaw_rate_deg = 30.0;     // the paper's 30°/s
+  template <typename A> void Serialize(A* a) {
+    a->Visit("control_period_s", &control_period_s);
+    a->Visit("forward_speed", &forward_speed);
+    a->Visit("backward_speed", &backward_speed);
+    a->Visit("vertical_speed", &vertical_speed);
+    a->Visit("yaw_rate_deg", &yaw_rate_deg);
+  }
+  void Validate() const;
+};
+
+struct CameraConfig {
+  int width = 128;   // 128×45 trains fast; the paper's 256×90 works too
+  int height = 45;
+  double horizontal_fov_deg = 90.0;
+  double near_clip = 0.1;   // m
+  double max_depth = 100.0; // m; farther (and sky) reads as max_depth
+  template <typename A> void Serialize(A* a) {
+    a->Visit("width", &width);
+    a->Visit("height", &height);
+    a->Visit("horizontal_fov_deg", &horizontal_fov_deg);
+    a->Visit("near_clip", &near_clip);
+    a->Visit("max_depth", &max_depth);
+  }
+  void Validate() const;
+};
+
+struct SceneConfig {
+  std::string kind = "basic";      // basic | complex
+  std::string variant = "outdoor"; // complex only: outdoor | indoor
+  int num_obstacles = 40;          // complex only
+  double region_half_size = 40.0;  // m; complex obstacles / indoor room half width
+  double room_height = 12.0;       // m; indoor only
+  template <typename A> void Serialize(A* a) {
+    a->Visit("kind", &kind);
+    a->Visit("variant", &variant);
+    a->Visit("num_obstacles", &num_obstacles);
+    a->Visit("region_half_size", &region_half_size);
+    a->Visit("room_height", &room_height);
+  }
+  void Validate() const;
+};
+
+struct TargetConfig {
+  std::string behavior = "hover";  // hover | patrol | random_waypoints
+  double speed = 0.0;              // m/s at curriculum level 0
+  double patrol_half_length = 5.0; // m
+  double size = 0.6;               // m, rotor tip to rotor tip
+  template <typename A> void Serialize(A* a) {
+    a->Visit("behavior", &behavior);
+    a->Visit("speed", &speed);
+    a->Visit("patrol_half_length", &patrol_half_length);
+    a->Visit("size", &size);
+  }
+  void Validate() const;
+};
+
+// The target's spawn distance, bearing and speed widen with the level.
+struct CurriculumConfig {
+  int level = 0;
+  int max_level = 6;
+  double min_distance = 6.0;       // m at level 0
+  double max_distance = 12.0;      // m at level 0
+  double distance_step = 8.0;      // m added to max_distance per level
+  double bearing_deg = 20.0;       // ± around the agent's heading at level 0
+  double bearing_step_deg = 30.0;  // added per level (up to 180)
+  double altitude_offset = 1.0;    // ± m at level 0
+  double altitude_step = 1.0;      // added per level
+  double speed_step = 0.3;         // m/s added to the target speed per level
+  template <typename A> void Serialize(A* a) {
+    a->Visit("level", &level);
+    a->Visit("max_level", &max_level);
+    a->Visit("min_distance", &min_distance);
+    a->Visit("max_distance", &max_distance);
+    a->Visit("distance_step", &distance_step);
+    a->Visit("bearing_deg", &bearing_deg);
+    a->Visit("bearing_step_deg", &bearing_step_deg);
+    a->Visit("altitude_offset", &altitude_offset);
+    a->Visit("altitude_step", &altitude_step);
+    a->Visit("speed_step", &speed_step);
+  }
+  void Validate() const;
+};
+
+struct RewardConfig {
+  std::string kind = "cascade";  // cascade | cascade_reference | no_cascade
+  double phi = 0.4;
+  double stage2_distance = 10.0; // heading bonus within this distance
+  double stage3_distance = 6.0;  // altitude bonus within this distance
+  double intercept_distance = 2.0;
+  double success_reward = 100.0;
+  double failure_reward = -100.0;
+  double return_cutoff = -300.0;  // the episode ends once its return reaches this
+  template <typename A> void Serialize(A* a) {
+    a->Visit("kind", &kind);
+    a->Visit("phi", &phi);
+    a->Visit("stage2_distance", &stage2_distance);
+    a->Visit("stage3_distance", &stage3_distance);
+    a->Visit("intercept_distance", &intercept_distance);
+    a->Visit("success_reward", &success_reward);
+    a->Visit("failure_reward", &failure_reward);
+    a->Visit("return_cutoff", &return_cutoff);
+  }
+  void Validate() const;
+};
+
+struct GeofenceConfig {
+  double xy_limit = 200.0;     // x, y in [-limit, limit]
+  double max_altitude = 100.0; // the paper's −100 in NED z
+  template <typename A> void Serialize(A* a) {
+    a->Visit("xy_limit", &xy_limit);
+    a->Visit("max_altitude", &max_altitude);
+  }
+  void Validate() const;
+};
+
+struct EnvConfig {
+  PhysicsConfig physics;
+  QuadrotorConfig quadrotor;
+  ControllerConfig controller;
+  ActionConfig actions;
+  CameraConfig camera;
+  SceneConfig scene;
+  TargetConfig target;
+  CurriculumConfig curriculum;
+  RewardConfig reward;
+  GeofenceConfig geofence;
+  int max_steps = 300;          // time limit (truncation)
+  double start_altitude = 5.0;  // m
+  template <typename A> void Serialize(A* a) {
+    a->Visit("physics", &physics);
+    a->Visit("quadrotor", &quadrotor);
+    a->Visit("controller", &controller);
+    a->Visit("actions", &actions);
+    a->Visit("camera", &camera);
+    a->Visit("scene", &scene);
+    a->Visit("target", &target);
+    a->Visit("curriculum", &curriculum);
+    a->Visit("reward", &reward);
+    a->Visit("geofence", &geofence);
+    a->Visit("max_steps", &max_steps);
+    a->Visit("start_altitude", &start_altitude);
+  }
+  void Validate() const;
+};
+
+}  // namespace trackgym::sim

@@ -1,0 +1,180 @@
+// trackgym-sim: runs episodes of the environment with a random or a scripted
+// pursuit policy, prints each episode's outcome and the success rate, and can
+// write PNG frames and a video (RGB | depth, with distance, reward and action
+// overlaid) for a person to look at.
+//
+//   trackgym-sim --config configs/basic.yaml --policy scripted --episodes 100
+//   trackgym-sim --config configs/complex.yaml --episodes 1 --out runs/sim --video --frames
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <random>
+
+#include "trackgym/common/application.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/config/trackgym_config.h"
+#include "trackgym/sim/drone_env.h"
+#include "trackgym/sim/scripted_pursuit.h"
+
+namespace trackgym::sim {
+namespace {
+
+struct Options {
+  std::string config_path;
+  std::vector<std::string> overrides;
+  std::string policy = "scripted";
+  int episodes = 10;
+  uint64_t seed = 0;
+  std::string out_dir;
+  bool video = false;
+  bool frames = false;
+  int scale = 4;
+};
+
+// RGB on the left, depth (near = bright) on the right, upscaled, with text.
+cv::Mat Compose(const Observation& obs, double max_depth, int scale, const std::string& text) {
+  const int w = obs.camera.width, h = obs.camera.height;
+  cv::Mat rgb(h, w, CV_8UC3, const_cast<uint8_t*>(obs.camera.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat depth(h, w, CV_32F, const_cast<float*>(obs.camera.depth.data()));
+  cv::Mat depth8;
+  depth.convertTo(depth8, CV_8U, -255.0 / max_depth, 255.0);
+  cv::Mat depth_color;
+  cv::applyColorMap(depth8, depth_color, cv::COLORMAP_INFERNO);
+  cv::Mat both;
+  cv::hconcat(bgr, depth_color, both);
+  cv::Mat big;
+  cv::resize(both, big, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  cv::Mat canvas(big.rows + 28, big.cols, CV_8UC3, cv::Scalar(20, 20, 20));
+  big.copyTo(canvas(cv::Rect(0, 0, big.cols, big.rows)));
+  cv::putText(canvas, text, cv::Point(6, big.rows + 19), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+  return canvas;
+}
+
+class SimApp : public Application {
+ public:
+  SimApp(const TrackGymConfig& config, const Options& options)
+      : config_(config), options_(options), env_(config.env), rng_(options.seed) {}
+
+  int run() override {
+    int successes = 0, steps_in_successes = 0, done = 0;
+    double total_return = 0;
+    for (int e = 0; e < options_.episodes && !stop_.stopped(); ++e) {
+      const uint64_t seed = options_.seed + static_cast<uint64_t>(e);
+      const EpisodeSummary summary = RunEpisode(seed, e);
+      ++done;
+      total_return += summary.result.info.episode_return;
+      if (summary.result.info.termination == Termination::kIntercepted) {
+        ++successes;
+        steps_in_successes += summary.result.info.step;
+      }
+      std::printf("episode %d seed %llu: %s after %d steps, return %.1f\n", e,
+                  static_cast<unsigned long long>(seed), TerminationName(summary.result.info.termination),
+                  summary.result.info.step, summary.result.info.episode_return);
+    }
+    std::printf("%s policy, %s scene: success %.1f%% (%d/%d), mean interception steps %s, mean return %.1f\n",
+                options_.policy.c_str(), config_.env.scene.kind.c_str(),
+                done ? 100.0 * successes / done : 0.0, successes, done,
+                successes ? std::to_string(steps_in_successes / successes).c_str() : "-",
+                done ? total_return / done : 0.0);
+    return 0;
+  }
+
+  void stop() override { stop_.Stop(); }
+
+ private:
+  struct EpisodeSummary {
+    StepResult result;
+  };
+
+  int ChooseAction() {
+    if (options_.policy == "random") return static_cast<int>(rng_() % kNumActions);
+    return ScriptedPursuitAction(env_);
+  }
+
+  EpisodeSummary RunEpisode(uint64_t seed, int index) {
+    EpisodeSummary summary;
+    Observation obs = env_.Reset(seed);
+    const bool record = !options_.out_dir.empty() && (options_.video || options_.frames);
+    const std::string dir = options_.out_dir + "/episode_" + std::to_string(index);
+    cv::VideoWriter video;
+    if (record) std::filesystem::create_directories(dir);
+    auto emit = [&](const Observation& o, const std::string& text, int step) {
+      if (!record) return;
+      const cv::Mat image = Compose(o, config_.env.camera.max_depth, options_.scale, text);
+      if (options_.frames) cv::imwrite(dir + "/frame_" + std::to_string(1000 + step).substr(1) + ".png", image);
+      if (options_.video) {
+        if (!video.isOpened()) {
+          video.open(dir + "/episode.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                     1.0 / config_.env.actions.control_period_s, image.size());
+        }
+        video.write(image);
+      }
+    };
+    StepInfo start = env_.Measure();
+    emit(obs, fmt::format("step 0  d {:.1f} m  h {:.0f} deg  z {:.1f} m", start.distance,
+                          start.heading_deg, start.altitude_gap), 0);
+    while (!stop_.stopped()) {
+      const int action = ChooseAction();
+      summary.result = env_.Step(action);
+      const StepInfo& i = summary.result.info;
+      emit(summary.result.observation,
+           fmt::format("step {}  {}  d {:.1f} m  h {:.0f} deg  r {:.2f}  R {:.1f}{}", i.step,
+                       ActionName(action), i.distance, i.heading_deg, summary.result.reward,
+                       i.episode_return,
+                       i.termination == Termination::kNone ? "" : std::string("  ") + TerminationName(i.termination)),
+           i.step);
+      if (summary.result.terminated || summary.result.truncated) break;
+    }
+    return summary;
+  }
+
+  TrackGymConfig config_;
+  Options options_;
+  DroneEnv env_;
+  std::mt19937_64 rng_;
+  StopToken stop_;
+};
+
+}  // namespace
+}  // namespace trackgym::sim
+
+int main(int argc, char** argv) {
+  trackgym::BlockShutdownSignals();
+  trackgym::sim::Options o;
+  int level = -1;
+  CLI::App cli("Run TrackGym environment episodes with a random or scripted policy");
+  cli.add_option("--config", o.config_path, "run config YAML (default: built-in defaults)");
+  cli.add_option("--set", o.overrides, "override a config key: --set env.scene.kind=complex");
+  cli.add_option("--policy", o.policy)->check(CLI::IsMember({"scripted", "random"}));
+  cli.add_option("--episodes", o.episodes)->check(CLI::PositiveNumber);
+  cli.add_option("--seed", o.seed, "seed of the first episode (then +1 per episode)");
+  cli.add_option("--level", level, "curriculum level");
+  cli.add_option("--out", o.out_dir, "directory for PNG frames and videos");
+  cli.add_flag("--video", o.video, "write episode_N/episode.avi (MJPG)");
+  cli.add_flag("--frames", o.frames, "write episode_N/frame_NNN.png");
+  cli.add_option("--scale", o.scale, "image upscaling in outputs")->check(CLI::Range(1, 16));
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    auto config = o.config_path.empty()
+                      ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(o.overrides)
+                      : trackgym::LoadConfig<trackgym::TrackGymConfig>(o.config_path, o.overrides);
+    if (level >= 0) config.env.curriculum.level = std::min(level, config.env.curriculum.max_level);
+    trackgym::InitLogging(config.logging, "trackgym-sim");
+    trackgym::sim::SimApp app(config, o);
+    return trackgym::RunUntilShutdownSignal(app);
+  } catch (const trackgym::ConfigError& e) {
+    std::fprintf(stderr, "trackgym-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "trackgym-sim: %s\n", e.what());
+    return 1;
+  }
+}

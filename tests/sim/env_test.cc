@@ -1,0 +1,177 @@
+// DroneEnv end to end: physics, camera, rewards and terminations together.
+#include "trackgym/sim/drone_env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "log_guard.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/sim/scripted_pursuit.h"
+
+namespace trackgym::sim {
+namespace {
+
+using testing::TrackGymTest;
+
+class EnvTest : public TrackGymTest {};
+
+bool SameObservation(const Observation& a, const Observation& b) {
+  return a.camera.rgb == b.camera.rgb &&
+         std::memcmp(a.camera.depth.data(), b.camera.depth.data(), a.camera.depth.size() * 4) == 0 &&
+         a.vector == b.vector;
+}
+
+TEST_F(EnvTest, SameSeedAndActionsGiveBitIdenticalEpisodes) {
+  EnvConfig config;
+  config.scene.kind = "complex";
+  DroneEnv a(config), b(config);
+  ASSERT_TRUE(SameObservation(a.Reset(11), b.Reset(11)));
+  for (int t = 0; t < 15; ++t) {
+    const int action = (t * 7) % kNumActions;
+    const StepResult ra = a.Step(action), rb = b.Step(action);
+    ASSERT_TRUE(SameObservation(ra.observation, rb.observation)) << "step " << t;
+    ASSERT_EQ(ra.reward, rb.reward);
+    ASSERT_EQ(ra.terminated, rb.terminated);
+    if (ra.terminated || ra.truncated) break;
+  }
+  DroneEnv c(config);
+  EXPECT_FALSE(SameObservation(c.Reset(12), a.Reset(11))) << "another seed, another episode";
+}
+
+TEST_F(EnvTest, StepRewardEqualsTheCascadeEquationAtTheNewState) {
+  EnvConfig config;
+  DroneEnv env(config);
+  env.Reset(3);
+  const auto reward = MakeRewardFunction(config.reward);
+  for (int t = 0; t < 5; ++t) {
+    const StepResult r = env.Step(static_cast<int>(Action::kYawLeft));
+    ASSERT_FALSE(r.terminated);
+    const RewardTerms expected = reward->Compute({r.info.distance, r.info.heading_deg, r.info.altitude_gap});
+    EXPECT_DOUBLE_EQ(r.reward, expected.total());
+    const StepInfo now = env.Measure();
+    EXPECT_DOUBLE_EQ(r.info.distance, now.distance);
+    EXPECT_EQ(r.observation.vector[3], static_cast<float>(now.distance));
+  }
+}
+
+TEST_F(EnvTest, ForwardActionMovesAboutSpeedTimesPeriod) {
+  EnvConfig config;
+  config.curriculum.min_distance = 30;  // keep the target out of reach
+  config.curriculum.max_distance = 40;
+  DroneEnv env(config);
+  env.Reset(5, Scene{});
+  const Eigen::Vector3d start = env.agent_state().position;
+  const double yaw = env.agent_state().yaw();
+  for (int t = 0; t < 6; ++t) ASSERT_FALSE(env.Step(static_cast<int>(Action::kForward)).terminated);
+  const Eigen::Vector3d moved = env.agent_state().position - start;
+  const double expected = 6 * config.actions.control_period_s * config.actions.forward_speed;
+  EXPECT_NEAR(moved.head<2>().norm(), expected, 0.15 * expected) << "includes the acceleration lag";
+  EXPECT_NEAR(std::atan2(moved.y(), moved.x()), yaw, 0.05);
+}
+
+TEST_F(EnvTest, HittingAnObstacleEndsTheEpisodeWithMinus100) {
+  EnvConfig config;
+  DroneEnv env(config);
+  env.Reset(7, Scene{});
+  const double yaw = env.agent_state().yaw();
+  Scene wall;
+  Obstacle o;
+  o.center = Eigen::Vector3d(4 * std::cos(yaw), 4 * std::sin(yaw), 5);
+  o.size = Eigen::Vector3d(1, 20, 10);
+  o.yaw = yaw;
+  wall.obstacles.push_back(o);
+  env.Reset(7, wall);  // same seed: same start, now with a wall 4 m ahead
+  StepResult r;
+  for (int t = 0; t < 10 && !r.terminated; ++t) r = env.Step(static_cast<int>(Action::kForward));
+  ASSERT_TRUE(r.terminated);
+  EXPECT_EQ(r.info.termination, Termination::kCollision);
+  EXPECT_EQ(r.reward, -100);
+  EXPECT_LE(r.info.step, 5);
+  EXPECT_THROW(env.Step(0), std::logic_error);
+}
+
+TEST_F(EnvTest, LeavingTheGeofenceEndsTheEpisodeWithMinus100) {
+  EnvConfig config;
+  config.geofence.max_altitude = 8;
+  DroneEnv env(config);
+  env.Reset(9, Scene{});
+  StepResult r;
+  for (int t = 0; t < 20 && !r.terminated; ++t) r = env.Step(static_cast<int>(Action::kUp));
+  ASSERT_TRUE(r.terminated);
+  EXPECT_EQ(r.info.termination, Termination::kGeofence);
+  EXPECT_EQ(r.reward, -100);
+  EXPECT_GT(env.agent_state().position.z(), 8.0) << "checked on the state after the action";
+}
+
+TEST_F(EnvTest, TimeLimitTruncates) {
+  EnvConfig config;
+  config.max_steps = 3;
+  DroneEnv env(config);
+  env.Reset(1, Scene{});
+  StepResult r;
+  for (int t = 0; t < 3; ++t) r = env.Step(static_cast<int>(Action::kYawLeft));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(r.info.termination, Termination::kTimeLimit);
+}
+
+TEST_F(EnvTest, ReturnCutoffTruncatesOnceTheReturnReachesIt) {
+  EnvConfig config;
+  config.reward.kind = "no_cascade";
+  config.reward.return_cutoff = -5;
+  DroneEnv env(config);
+  env.Reset(1, Scene{});
+  StepResult r;
+  while (!r.truncated && !r.terminated) r = env.Step(static_cast<int>(Action::kYawLeft));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_EQ(r.info.termination, Termination::kReturnCutoff);
+  EXPECT_LE(r.info.episode_return, -5);
+  EXPECT_GT(r.info.episode_return - r.reward, -5);
+}
+
+TEST_F(EnvTest, ScriptedPursuitInterceptsWithPlus100) {
+  EnvConfig config;
+  DroneEnv env(config);
+  int successes = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    env.Reset(seed);
+    StepResult r;
+    while (!r.terminated && !r.truncated) r = env.Step(ScriptedPursuitAction(env));
+    if (r.info.termination == Termination::kIntercepted) {
+      ++successes;
+      EXPECT_EQ(r.reward, 100);
+      EXPECT_LT(r.info.distance, 2.0 + 0.5);
+    }
+  }
+  EXPECT_GE(successes, 9);
+}
+
+TEST_F(EnvTest, ObservationVectorHoldsVelocityDistanceAndGeofence) {
+  EnvConfig config;
+  DroneEnv env(config);
+  const Observation obs = env.Reset(2, Scene{});
+  EXPECT_NEAR(obs.vector[0], 0, 1e-6);
+  EXPECT_FLOAT_EQ(obs.vector[4], 200.0f);  // x − (−200) at x = 0
+  EXPECT_FLOAT_EQ(obs.vector[5], 200.0f);
+  EXPECT_FLOAT_EQ(obs.vector[8], 5.0f);    // altitude
+  EXPECT_FLOAT_EQ(obs.vector[9], 95.0f);   // to the ceiling of the geofence
+  EXPECT_EQ(obs.camera.width, 128);
+  EXPECT_EQ(obs.camera.height, 45);
+}
+
+TEST_F(EnvTest, BadEnvConfigNamesTheKey) {
+  try {
+    LoadConfigFromYaml<EnvConfig>(YAML::Load("reward: {kind: cascade_v2}"), "inline");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "reward.kind");
+    EXPECT_EQ(e.value(), "cascade_v2");
+  }
+  EXPECT_EQ(ConfigToYaml(LoadConfigFromYaml<EnvConfig>(YAML::Load(ConfigToYaml(EnvConfig{})), "rt")),
+            ConfigToYaml(EnvConfig{}));
+}
+
+}  // namespace
+}  // namespace trackgym::sim
