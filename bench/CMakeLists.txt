@@ -2,3 +2,7 @@
 add_executable(dds_throughput dds_throughput.cc)
 target_link_libraries(dds_throughput PRIVATE trackgym_test_support CLI11::CLI11)
 trackgym_strict_warnings(dds_throughput)
+
+add_executable(sim_steps sim_steps.cc)
+target_link_libraries(sim_steps PRIVATE trackgym_sim CLI11::CLI11)
+trackgym_strict_warnings(sim_steps)

@@ -16,6 +16,7 @@ add_executable(common_tests
   common/frame_codec_test.cc
   common/message_validation_test.cc)
 target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_config GTest::gtest_main)
+target_compile_definitions(common_tests PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 trackgym_strict_warnings(common_tests)
 gtest_discover_tests(common_tests TEST_PREFIX "common." DISCOVERY_TIMEOUT 60)
 
@@ -40,7 +41,8 @@ add_executable(sim_tests
   sim/camera_test.cc
   sim/env_test.cc
   sim/flight_test.cc
-  sim/reward_test.cc)
+  sim/reward_test.cc
+  sim/scene_test.cc)
 target_link_libraries(sim_tests PRIVATE trackgym_test_support trackgym_sim GTest::gtest_main)
 trackgym_strict_warnings(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

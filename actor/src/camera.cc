@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace trackgym::sim {
@@ -115,6 +116,9 @@ RgbdCamera::RgbdCamera(const CameraConfig& config, double target_size)
       target_size_(target_size),
       color_buffer_(static_cast<size_t>(config.width) * config.height * 4),
       depth_buffer_(static_cast<size_t>(config.width) * config.height) {
+  // llvmpipe's worker threads cost more than they give at these image sizes
+  // (measured: 1828 vs 2473 steps/s at 90×256); a user's setting wins.
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (context_ == nullptr) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
   MakeCurrent();

@@ -112,6 +112,14 @@ TEST_F(ConfigTest, WrittenDefaultsOfTheRealConfigLoadBack) {
   EXPECT_EQ(ConfigToYaml(LoadConfig<TrackGymConfig>(path)), ConfigToYaml(defaults));
 }
 
+TEST_F(ConfigTest, ShippedPresetsLoad) {
+  for (const char* name : {"basic", "complex", "complex_indoor"}) {
+    const auto config =
+        LoadConfig<TrackGymConfig>(std::string(TRACKGYM_SOURCE_DIR) + "/configs/" + name + ".yaml");
+    EXPECT_EQ(config.env.scene.kind, name == std::string("basic") ? "basic" : "complex") << name;
+  }
+}
+
 TEST_F(ConfigTest, UnknownKeyNamesKeyAndFile) {
   const ConfigError e = LoadError("transport:\n  domian_id: 3\n");
   EXPECT_EQ(e.key(), "transport.domian_id");

@@ -7,7 +7,9 @@
 // The static scene is compiled into a display list by SetScene(); Render()
 // draws it plus the target drone from the given pose. Each camera owns its
 // own GL context; it may be used from one thread at a time (any thread: the
-// context is made current on every call). Throws std::runtime_error when
+// context is made current on every call). The first camera sets
+// LP_NUM_THREADS=0 unless the user set it (construct cameras before other
+// threads read the environment). Throws std::runtime_error when
 // OSMesa cannot create a context; GL errors are logged as errors.
 
 #include <GL/osmesa.h>
