@@ -151,8 +151,11 @@ int main(int argc, char** argv) {
   trackgym::sim::Options o;
   int level = -1;
   CLI::App cli("Run TrackGym environment episodes with a random or scripted policy");
+  // A later occurrence wins, so wrappers (deploy/run.sh) can set defaults.
+  cli.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cli.add_option("--config", o.config_path, "run config YAML (default: built-in defaults)");
-  cli.add_option("--set", o.overrides, "override a config key: --set env.scene.kind=complex");
+  cli.add_option("--set", o.overrides, "override a config key: --set env.scene.kind=complex")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cli.add_option("--policy", o.policy)->check(CLI::IsMember({"scripted", "random"}));
   cli.add_option("--episodes", o.episodes)->check(CLI::PositiveNumber);
   cli.add_option("--seed", o.seed, "seed of the first episode (then +1 per episode)");
