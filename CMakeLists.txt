@@ -24,6 +24,8 @@ find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(zstd REQUIRED)
 find_package(Threads REQUIRED)
+# Imported targets are directory-scoped: found here so that tests see them too.
+find_package(Torch REQUIRED)
 
 # Where executables find the DDS profiles when not installed.
 set(TRACKGYM_SOURCE_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
@@ -31,6 +33,7 @@ set(TRACKGYM_SOURCE_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(actor)
+add_subdirectory(learner)
 add_subdirectory(configs)
 
 # Benchmarks reuse the tests' message generators, so they need the tests.

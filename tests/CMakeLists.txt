@@ -46,3 +46,13 @@ add_executable(sim_tests
 target_link_libraries(sim_tests PRIVATE trackgym_test_support trackgym_sim GTest::gtest_main)
 trackgym_strict_warnings(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Learning-core tests (real LibTorch).
+add_executable(learner_tests
+  learner/learner_test.cc
+  learner/network_test.cc
+  learner/targets_test.cc)
+target_include_directories(learner_tests PRIVATE learner)
+target_link_libraries(learner_tests PRIVATE trackgym_test_support trackgym_learning GTest::gtest_main)
+trackgym_strict_warnings(learner_tests)
+gtest_discover_tests(learner_tests TEST_PREFIX "learner." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,41 @@
+#pragma once
+// ActingPolicy: an actor's local copy of the Q-network and its epsilon-greedy
+// choice of action, one observation at a time (batch 1). Call from one
+// thread; set torch::set_num_threads(1) in an actor process.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "trackgym/common/status.h"
+#include "trackgym/learner/q_network.h"
+#include "trackgym/learner/weights_blob.h"
+
+namespace trackgym::learner {
+
+struct ActResult {
+  int action = 0;
+  bool greedy = true;           // false: the epsilon draw chose at random
+  std::vector<float> q_values;  // one per action
+  RecurrentState state;         // after this observation
+};
+
+class ActingPolicy {
+ public:
+  ActingPolicy(const ModelConfig& model, uint64_t seed);
+
+  Status LoadWeights(const WeightsBlob& blob) { return ImportWeights(blob, network_); }
+  RecurrentState InitialState() const { return network_->InitialState(1); }
+
+  // `observation`: one observation with its frame history — depth [1, K, H, W],
+  // rgb [1, K, 3, H, W], vector [1, 1, V] (see QNetwork).
+  ActResult Act(const NetworkInput& observation, const RecurrentState& state, double epsilon);
+
+  QNetwork& network() { return network_; }
+
+ private:
+  QNetwork network_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace trackgym::learner

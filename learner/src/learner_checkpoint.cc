@@ -1,0 +1,161 @@
+// R2d2Learner checkpoints: atomic directories with a MANIFEST written last.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "trackgym/common/checksum.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/learner/weights_blob.h"
+
+namespace trackgym::learner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kManifest = "MANIFEST";
+const char* const kFiles[] = {"online.pt", "target.pt", "optimizer.pt", "state.yaml"};
+
+struct Counters {
+  int64_t updates = 0;
+  std::string architecture;
+  template <typename A> void Serialize(A* a) {
+    a->Visit("updates", &updates);
+    a->Visit("architecture", &architecture);
+  }
+  void Validate() const {}
+};
+
+struct CheckpointState {
+  Counters counters;
+  ModelConfig model;
+  LearningConfig learning;
+  template <typename A> void Serialize(A* a) {
+    a->Visit("counters", &counters);
+    a->Visit("model", &model);
+    a->Visit("learning", &learning);
+  }
+  void Validate() const {
+    model.Validate();
+    learning.Validate();
+  }
+};
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+void SyncPath(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+// kOk when every file listed in the MANIFEST has its recorded size and CRC.
+Status VerifyManifest(const fs::path& dir) {
+  if (!fs::is_regular_file(dir / kManifest)) {
+    return Status::DataLoss("checkpoint " + dir.string() + " is incomplete (no MANIFEST)");
+  }
+  std::istringstream manifest(ReadFile(dir / kManifest));
+  int listed = 0;
+  for (std::string name; manifest >> name;) {
+    uint64_t size = 0;
+    uint32_t crc = 0;
+    manifest >> size >> std::hex >> crc >> std::dec;
+    const std::string data = fs::is_regular_file(dir / name) ? ReadFile(dir / name) : std::string();
+    if (data.size() != size || Crc32(data.data(), data.size()) != crc) {
+      return Status::DataLoss("checkpoint " + dir.string() + ": " + name + " is truncated or corrupt");
+    }
+    ++listed;
+  }
+  if (listed != static_cast<int>(std::size(kFiles))) {
+    return Status::DataLoss("checkpoint " + dir.string() + ": MANIFEST is incomplete");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
+  const fs::path final_dir(path);
+  const fs::path tmp = final_dir.string() + ".tmp-" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) return Status::Internal("cannot create " + tmp.string() + ": " + ec.message());
+  try {
+    torch::save(online_, (tmp / "online.pt").string());
+    torch::save(target_, (tmp / "target.pt").string());
+    torch::save(*optimizer_, (tmp / "optimizer.pt").string());
+  } catch (const c10::Error& e) {
+    return Status::Internal(std::string("saving checkpoint: ") + e.what_without_backtrace());
+  }
+  CheckpointState state;
+  state.counters = {updates_, ArchitectureSignature(online_)};
+  state.model = model_;
+  state.learning = learning_;
+  std::ofstream(tmp / "state.yaml") << ConfigToYaml(state);
+
+  std::ostringstream manifest;
+  for (const char* name : kFiles) {
+    const std::string data = ReadFile(tmp / name);
+    char crc[9];
+    std::snprintf(crc, sizeof(crc), "%08x", Crc32(data.data(), data.size()));
+    manifest << name << " " << data.size() << " " << crc << "\n";
+    SyncPath(tmp / name);
+  }
+  {
+    std::ofstream out(tmp / kManifest);
+    out << manifest.str();
+    if (!out) return Status::Internal("cannot write " + (tmp / kManifest).string());
+  }
+  SyncPath(tmp / kManifest);
+  SyncPath(tmp);
+  fs::remove_all(final_dir, ec);
+  fs::rename(tmp, final_dir, ec);
+  if (ec) return Status::Internal("cannot rename checkpoint into place: " + ec.message());
+  SyncPath(final_dir.parent_path().empty() ? fs::path(".") : final_dir.parent_path());
+  return Status::Ok();
+}
+
+Status R2d2Learner::LoadCheckpoint(const std::string& path) {
+  const fs::path dir(path);
+  if (Status s = VerifyManifest(dir); !s.ok()) return s;
+  CheckpointState state;
+  try {
+    state = LoadConfig<CheckpointState>((dir / "state.yaml").string());
+  } catch (const ConfigError& e) {
+    return Status::DataLoss(std::string("checkpoint state: ") + e.what());
+  }
+  if (state.counters.architecture != ArchitectureSignature(online_)) {
+    return Status::InvalidArgument("checkpoint " + path + " holds " + state.counters.architecture +
+                                   ", this learner is " + ArchitectureSignature(online_));
+  }
+  QNetwork online(model_), target(model_);
+  auto optimizer = std::make_unique<torch::optim::Adam>(
+      online->parameters(), torch::optim::AdamOptions(learning_.learning_rate).eps(learning_.adam_epsilon));
+  try {
+    torch::load(online, (dir / "online.pt").string());
+    torch::load(target, (dir / "target.pt").string());
+    torch::load(*optimizer, (dir / "optimizer.pt").string());
+  } catch (const c10::Error& e) {
+    return Status::DataLoss(std::string("checkpoint ") + path + ": " + e.what_without_backtrace());
+  }
+  for (auto& p : target->parameters()) p.set_requires_grad(false);
+  online_ = online;
+  target_ = target;
+  optimizer_ = std::move(optimizer);
+  updates_ = state.counters.updates;
+  return Status::Ok();
+}
+
+}  // namespace trackgym::learner
