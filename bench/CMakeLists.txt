@@ -6,3 +6,7 @@ trackgym_strict_warnings(dds_throughput)
 add_executable(sim_steps sim_steps.cc)
 target_link_libraries(sim_steps PRIVATE trackgym_sim CLI11::CLI11)
 trackgym_strict_warnings(sim_steps)
+
+add_executable(learner_updates learner_updates.cc)
+target_link_libraries(learner_updates PRIVATE trackgym_learning CLI11::CLI11)
+trackgym_strict_warnings(learner_updates)

@@ -50,6 +50,7 @@ gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIE
 # Learning-core tests (real LibTorch).
 add_executable(learner_tests
   learner/learner_test.cc
+  learner/memory_task_test.cc
   learner/network_test.cc
   learner/targets_test.cc)
 target_include_directories(learner_tests PRIVATE learner)
