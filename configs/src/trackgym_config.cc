@@ -1,6 +1,7 @@
 #include "trackgym/config/trackgym_config.h"
 
 #include "trackgym/common/config_error.h"
+#include "trackgym/sim/drone_env.h"
 
 namespace trackgym {
 
@@ -8,6 +9,18 @@ void TrackGymConfig::Validate() const {
   ValidateSection("transport", transport);
   ValidateSection("logging", logging);
   ValidateSection("env", env);
+  ValidateSection("model", model);
+  ValidateSection("learner", learner);
+  ConfigCheck(model.height == env.camera.height, "model.height", std::to_string(model.height),
+              "must equal env.camera.height (" + std::to_string(env.camera.height) + ")");
+  ConfigCheck(model.width == env.camera.width, "model.width", std::to_string(model.width),
+              "must equal env.camera.width (" + std::to_string(env.camera.width) + ")");
+  ConfigCheck(model.vector_dim == sim::kVectorObservationSize, "model.vector_dim",
+              std::to_string(model.vector_dim),
+              "must equal the environment's vector observation size (" +
+                  std::to_string(sim::kVectorObservationSize) + ")");
+  ConfigCheck(model.num_actions == sim::kNumActions, "model.num_actions", std::to_string(model.num_actions),
+              "must equal the environment's " + std::to_string(sim::kNumActions) + " actions");
 }
 
 }  // namespace trackgym

@@ -162,6 +162,14 @@ TEST_F(ConfigTest, ValidateNamesKeyValueAndFile) {
   EXPECT_EQ(LoadError("transport:\n  shm_segment_mb: 0\n").key(), "transport.shm_segment_mb");
 }
 
+TEST_F(ConfigTest, TheNetworkMustFitTheEnvironment) {
+  const ConfigError e = LoadError("env:\n  camera: {width: 256, height: 90}\n");
+  EXPECT_EQ(e.key(), "model.height");
+  EXPECT_NO_THROW(LoadConfig<TrackGymConfig>(
+      Write("env:\n  camera: {width: 256, height: 90}\nmodel: {width: 256, height: 90}\n")));
+  EXPECT_EQ(LoadError("learner:\n  algorithm: rainbow\n").key(), "learner.algorithm");
+}
+
 TEST_F(ConfigTest, NestedValidateErrorsArePrefixed) {
   try {
     LoadConfigFromYaml<Outer>(YAML::Load("inner: {gain: -1}"), "inline");

@@ -4,6 +4,7 @@
 
 #include "trackgym/common/logging_config.h"
 #include "trackgym/common/transport_config.h"
+#include "trackgym/learner/learner_config.h"
 #include "trackgym/sim/env_config.h"
 
 namespace trackgym {
@@ -12,13 +13,18 @@ struct TrackGymConfig {
   TransportConfig transport;
   LoggingConfig logging;
   sim::EnvConfig env;
+  learner::ModelConfig model;
+  learner::LearningConfig learner;
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("transport", &transport);
     a->Visit("logging", &logging);
     a->Visit("env", &env);
+    a->Visit("model", &model);
+    a->Visit("learner", &learner);
   }
+  // Each section's Validate(), then that the network fits the environment.
   void Validate() const;
 };
 
