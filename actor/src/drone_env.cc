@@ -1,3 +1,4 @@
+#include "trackgym/sim/uniform.h"
 #include "trackgym/sim/drone_env.h"
 
 #include <algorithm>
@@ -11,9 +12,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kCameraForwardOffset = 0.15;  // m ahead of the body centre
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
 
 }  // namespace
 

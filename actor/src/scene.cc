@@ -1,3 +1,4 @@
+#include "trackgym/sim/uniform.h"
 #include "trackgym/sim/scene.h"
 
 #include <Eigen/Geometry>
@@ -10,9 +11,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
 
 Eigen::Vector3f Shade(std::mt19937_64& rng, Eigen::Vector3f base) {
   const float k = static_cast<float>(Uniform(rng, 0.8, 1.15));

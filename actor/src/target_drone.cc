@@ -1,3 +1,4 @@
+#include "trackgym/sim/uniform.h"
 #include "trackgym/sim/target_drone.h"
 
 #include <cmath>
@@ -6,9 +7,6 @@ namespace trackgym::sim {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
 }  // namespace
 
 void TargetDrone::Reset(const Eigen::Vector3d& start, double speed, std::mt19937_64& rng) {

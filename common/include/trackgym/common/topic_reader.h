@@ -29,6 +29,7 @@
 
 #include "trackgym/common/bounded_queue.h"
 #include "trackgym/common/dds_participant.h"
+#include "trackgym/common/poll_until.h"
 #include "trackgym/common/status.h"
 #include "trackgym/common/topics.h"
 
@@ -102,15 +103,9 @@ class TopicReader {
   }
 
   Status WaitForWriters(size_t count, std::chrono::milliseconds timeout) const {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (matched_writers() < count) {
-      if (std::chrono::steady_clock::now() >= deadline) {
-        return Status::Timeout(topic_name_ + ": " + std::to_string(matched_writers()) + " of " +
-                               std::to_string(count) + " writers matched");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return Status::Ok();
+    if (PollUntil([&] { return matched_writers() >= count; }, timeout)) return Status::Ok();
+    return Status::Timeout(topic_name_ + ": " + std::to_string(matched_writers()) + " of " +
+                           std::to_string(count) + " writers matched");
   }
 
   ReaderCounters counters() const {

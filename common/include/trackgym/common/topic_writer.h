@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "trackgym/common/dds_participant.h"
+#include "trackgym/common/poll_until.h"
 #include "trackgym/common/status.h"
 #include "trackgym/common/topics.h"
 
@@ -78,15 +79,9 @@ class TopicWriter {
 
   // Blocks until at least `count` readers matched (kOk) or the timeout (kTimeout).
   Status WaitForReaders(size_t count, std::chrono::milliseconds timeout) const {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (matched_readers() < count) {
-      if (std::chrono::steady_clock::now() >= deadline) {
-        return Status::Timeout(topic_name_ + ": " + std::to_string(matched_readers()) + " of " +
-                               std::to_string(count) + " readers matched");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return Status::Ok();
+    if (PollUntil([&] { return matched_readers() >= count; }, timeout)) return Status::Ok();
+    return Status::Timeout(topic_name_ + ": " + std::to_string(matched_readers()) + " of " +
+                           std::to_string(count) + " readers matched");
   }
 
   // Blocks until every matched reliable reader acknowledged what was written.
