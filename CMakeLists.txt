@@ -34,6 +34,7 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(actor)
 add_subdirectory(learner)
+add_subdirectory(replay_server)
 add_subdirectory(configs)
 
 # Benchmarks reuse the tests' message generators, so they need the tests.

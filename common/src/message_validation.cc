@@ -130,8 +130,11 @@ std::string ValidateSampleBatch(const msg::SampleBatch& b, const SequenceLimits&
   if (b.learner_id().empty()) return "missing learner_id";
   const size_t n = b.keys().size();
   if (n == 0 || n > batch_limits.max_batch_size) return "bad batch size";
-  if (b.probabilities().size() != n || b.sequences().size() != n) {
-    return "keys, probabilities and sequences differ in length";
+  if (b.probabilities().size() != n || b.importance_weights().size() != n || b.sequences().size() != n) {
+    return "keys, probabilities, weights and sequences differ in length";
+  }
+  for (double w : b.importance_weights()) {
+    if (!(w > 0.0 && w <= 1.0)) return "importance weight outside (0, 1]";
   }
   for (double p : b.probabilities()) {
     if (!(p > 0.0 && p <= 1.0)) return "probability outside (0, 1]";

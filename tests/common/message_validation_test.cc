@@ -115,7 +115,7 @@ TEST(SamplingValidation, RequestsBatchesAndPriorityUpdates) {
   EXPECT_EQ(ValidateSampleBatch(batch), "sequence: NaN or infinite reward");
   batch = MakeSampleBatch(1, 1);
   batch.keys().pop_back();
-  EXPECT_EQ(ValidateSampleBatch(batch), "keys, probabilities and sequences differ in length");
+  EXPECT_EQ(ValidateSampleBatch(batch), "keys, probabilities, weights and sequences differ in length");
 
   EXPECT_EQ(ValidatePriorityUpdate(MakePriorityUpdate(1, 1)), "");
   auto update = MakePriorityUpdate(1, 1);

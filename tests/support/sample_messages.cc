@@ -2,8 +2,6 @@
 
 #include <trackgym/msg/Common.h>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/frame_codec.h"
 #include "trackgym/common/topics.h"
@@ -118,6 +116,7 @@ msg::SampleBatch MakeSampleBatch(uint64_t seed, uint64_t index, uint32_t batch_s
   for (uint32_t i = 0; i < batch_size; ++i) {
     b.keys().push_back(rng.Next());
     b.probabilities().push_back(0.0001 + 0.001 * rng.Uniform(0, 1));
+    b.importance_weights().push_back(0.5 + 0.5 * rng.Uniform(0, 1));
     b.sequences().push_back(MakeSequence(seed, index * batch_size + i));
   }
   return b;
@@ -167,22 +166,5 @@ msg::ProcessStatus MakeProcessStatus(uint64_t seed, uint64_t index) {
   }
   return s;
 }
-
-template <typename Message>
-std::vector<uint8_t> SerializeToBytes(const Message& message) {
-  typename MessageTraits<Message>::PubSubType type;
-  auto* data = const_cast<Message*>(&message);
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
-  type.serialize(data, &payload);
-  return std::vector<uint8_t>(payload.data, payload.data + payload.length);
-}
-
-template std::vector<uint8_t> SerializeToBytes(const msg::Sequence&);
-template std::vector<uint8_t> SerializeToBytes(const msg::Weights&);
-template std::vector<uint8_t> SerializeToBytes(const msg::SampleRequest&);
-template std::vector<uint8_t> SerializeToBytes(const msg::SampleBatch&);
-template std::vector<uint8_t> SerializeToBytes(const msg::PriorityUpdate&);
-template std::vector<uint8_t> SerializeToBytes(const msg::EpisodeResult&);
-template std::vector<uint8_t> SerializeToBytes(const msg::ProcessStatus&);
 
 }  // namespace trackgym::testing

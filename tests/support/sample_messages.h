@@ -10,6 +10,8 @@
 
 #include <cstdint>
 #include <string>
+
+#include "trackgym/common/cdr_codec.h"
 #include <vector>
 
 namespace trackgym::testing {
@@ -33,6 +35,8 @@ msg::ProcessStatus MakeProcessStatus(uint64_t seed, uint64_t index);
 
 // Serialized CDR bytes of a message (what goes on the wire).
 template <typename Message>
-std::vector<uint8_t> SerializeToBytes(const Message& message);
+std::vector<uint8_t> SerializeToBytes(const Message& message) {
+  return SerializeMessage(message);
+}
 
 }  // namespace trackgym::testing

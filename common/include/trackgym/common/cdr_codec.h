@@ -1,0 +1,34 @@
+#pragma once
+// A TrackGym message to and from its CDR bytes (what goes on the wire), for
+// checkpoints, logs and byte-exact comparisons. Thread-safe. O(size).
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "trackgym/common/topics.h"
+
+namespace trackgym {
+
+template <typename Message>
+std::vector<uint8_t> SerializeMessage(const Message& message) {
+  typename MessageTraits<Message>::PubSubType type;
+  auto* data = const_cast<Message*>(&message);  // the DDS API takes void*; it only reads
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
+  type.serialize(data, &payload);
+  return std::vector<uint8_t>(payload.data, payload.data + payload.length);
+}
+
+// false when the bytes are not a valid encoding of Message.
+template <typename Message>
+bool DeserializeMessage(const uint8_t* bytes, size_t size, Message* out) {
+  typename MessageTraits<Message>::PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
+  std::memcpy(payload.data, bytes, size);
+  payload.length = static_cast<uint32_t>(size);
+  return type.deserialize(&payload, out);
+}
+
+}  // namespace trackgym

@@ -1,0 +1,11 @@
+# replay_server/: the prioritized sequence replay (table, samplers, remover,
+# rate limiter, checkpoints) — testable without DDS.
+add_library(trackgym_replay STATIC
+  src/prioritized_sampler.cc
+  src/rate_limiter.cc
+  src/sum_tree.cc
+  src/table.cc
+  src/uniform_sampler.cc)
+target_include_directories(trackgym_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(trackgym_replay PUBLIC trackgym_common)
+trackgym_strict_warnings(trackgym_replay)

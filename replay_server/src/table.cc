@@ -1,0 +1,341 @@
+#include "trackgym/replay/table.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "trackgym/common/cdr_codec.h"
+#include "trackgym/common/checksum.h"
+#include "trackgym/common/config_error.h"
+#include "trackgym/common/frame_codec.h"
+
+namespace trackgym::replay {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kMinPriority = 1e-6;  // keeps every item samplable
+constexpr char kMagic[] = "TGREPLAY1\n";
+
+template <typename T>
+void Put(std::string* out, const T& v) {
+  out->append(reinterpret_cast<const char*>(&v), sizeof(v));
+}
+
+template <typename T>
+bool Get(const std::string& in, size_t* pos, T* v) {
+  if (*pos + sizeof(T) > in.size()) return false;
+  std::memcpy(v, in.data() + *pos, sizeof(T));
+  *pos += sizeof(T);
+  return true;
+}
+
+void SyncPath(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+uint64_t MetaBytes(const msg::Sequence& s) {
+  return 4 * (s.lstm_h().size() + s.lstm_c().size() + s.vector_obs().size() + s.rewards().size() +
+              s.discounts().size()) +
+         s.actions().size() + s.step_end().size() + 128;
+}
+
+}  // namespace
+
+void TableConfig::Validate() const {
+  ConfigCheck(max_steps >= 1, "max_steps", std::to_string(max_steps), "must be >= 1");
+  ConfigCheck(max_megabytes >= 1, "max_megabytes", std::to_string(max_megabytes), "must be >= 1");
+  ConfigCheck(sampler == "prioritized" || sampler == "uniform", "sampler", sampler,
+              "must be prioritized or uniform");
+  ConfigCheck(priority_exponent >= 0 && priority_exponent <= 1, "priority_exponent",
+              std::to_string(priority_exponent), "must be in [0, 1]");
+  ConfigCheck(importance_exponent >= 0 && importance_exponent <= 1, "importance_exponent",
+              std::to_string(importance_exponent), "must be in [0, 1]");
+  ConfigCheck(importance_anneal_samples >= 1, "importance_anneal_samples",
+              std::to_string(importance_anneal_samples), "must be >= 1");
+  ConfigCheck(samples_per_insert > 0, "samples_per_insert", std::to_string(samples_per_insert), "must be > 0");
+  ConfigCheck(min_size_to_sample >= 1, "min_size_to_sample", std::to_string(min_size_to_sample), "must be >= 1");
+  ConfigCheck(error_buffer >= 1, "error_buffer", std::to_string(error_buffer),
+              "must be >= 1 (or sampling and inserting could both wait)");
+}
+
+std::vector<double> ImportanceWeights(const std::vector<double>& probabilities, uint64_t table_size,
+                                      double exponent) {
+  std::vector<double> w(probabilities.size());
+  double largest = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    w[i] = std::pow(static_cast<double>(table_size) * probabilities[i], -exponent);
+    largest = std::max(largest, w[i]);
+  }
+  for (double& v : w) v /= largest;
+  return w;
+}
+
+double AnnealedImportanceExponent(double start, int64_t sampled, int64_t anneal_samples) {
+  const double progress = std::min(1.0, static_cast<double>(sampled) / static_cast<double>(anneal_samples));
+  return start + (1.0 - start) * progress;
+}
+
+Table::Table(const TableConfig& config)
+    : config_(config),
+      sampler_(config.sampler == "uniform" ? MakeUniformSampler() : MakePrioritizedSampler(config.priority_exponent)),
+      limiter_(config.rate_limiter()),
+      rng_(config.seed) {
+  config_.Validate();
+}
+
+std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, const std::vector<msg::Frame>& frames,
+                                               uint8_t stream, uint64_t* new_bytes) {
+  std::vector<FrameKey> keys;
+  const int64_t first = static_cast<int64_t>(s.first_step()) - static_cast<int64_t>(s.history_frames());
+  for (size_t p = 0; p < frames.size(); ++p) {
+    const FrameKey key{s.actor_id(), s.episode_id(), first + static_cast<int64_t>(p), stream};
+    auto [it, fresh] = frames_.try_emplace(key);
+    if (fresh) {
+      const msg::Frame& f = frames[p];
+      if (static_cast<FrameCodec>(f.codec()) == FrameCodec::kRaw) {
+        const FrameShape shape{f.height(), f.width(), f.channels(), static_cast<FrameDtype>(f.dtype())};
+        it->second.frame = EncodeFrame(f.data().data(), shape, FrameCodec::kZstd);
+      } else {
+        it->second.frame = f;
+      }
+      *new_bytes += it->second.frame.data().size() + 32;
+    }
+    ++it->second.refs;
+    keys.push_back(key);
+  }
+  return keys;
+}
+
+uint64_t Table::InsertLocked(const msg::Sequence& sequence, double priority, uint64_t key) {
+  Item item;
+  item.meta = sequence;
+  item.meta.depth_frames().clear();
+  item.meta.rgb_frames().clear();
+  uint64_t frame_bytes = 0;
+  item.depth = StoreFrames(sequence, sequence.depth_frames(), 0, &frame_bytes);
+  item.rgb = StoreFrames(sequence, sequence.rgb_frames(), 1, &frame_bytes);
+  item.priority = std::max(priority, kMinPriority);
+  item.bytes = MetaBytes(item.meta);
+  stats_.bytes += item.bytes + frame_bytes;
+  stats_.steps += sequence.num_steps();
+  sampler_->Insert(key, item.priority);
+  remover_.Insert(key);
+  max_priority_ = std::max(max_priority_, item.priority);
+  items_.emplace(key, std::move(item));
+  next_key_ = std::max(next_key_, key + 1);
+  return key;
+}
+
+void Table::DeleteLocked(uint64_t key) {
+  auto it = items_.find(key);
+  if (it == items_.end()) return;
+  for (const auto* keys : {&it->second.depth, &it->second.rgb}) {
+    for (const FrameKey& f : *keys) {
+      auto frame = frames_.find(f);
+      if (--frame->second.refs == 0) {
+        stats_.bytes -= frame->second.frame.data().size() + 32;
+        frames_.erase(frame);
+      }
+    }
+  }
+  stats_.bytes -= it->second.bytes;
+  stats_.steps -= it->second.meta.num_steps();
+  sampler_->Delete(key);
+  remover_.Delete(key);
+  items_.erase(it);
+}
+
+void Table::EvictLocked() {
+  const uint64_t max_bytes = static_cast<uint64_t>(config_.max_megabytes) << 20;
+  while (items_.size() > 1 &&
+         (stats_.steps > static_cast<uint64_t>(config_.max_steps) || stats_.bytes > max_bytes)) {
+    const auto oldest = remover_.PopOldest();
+    if (!oldest) break;
+    DeleteLocked(*oldest);
+    ++stats_.evicted;
+  }
+}
+
+Status Table::Insert(const msg::Sequence& sequence, std::chrono::nanoseconds timeout, uint64_t* key) {
+  std::unique_lock<std::mutex> lock(mu_);
+  if (closed_) return Status::Unavailable("replay table closed");
+  if (Status s = limiter_.AwaitCanInsert(lock, timeout); !s.ok()) return s;
+  const double priority = sequence.initial_priority() > 0 ? sequence.initial_priority() : max_priority_;
+  const uint64_t k = InsertLocked(sequence, priority, next_key_);
+  if (key) *key = k;
+  ++stats_.inserts;
+  limiter_.Inserted();
+  EvictLocked();
+  return Status::Ok();
+}
+
+msg::Sequence Table::AssembleLocked(const Item& item) const {
+  msg::Sequence s = item.meta;
+  for (const FrameKey& f : item.depth) s.depth_frames().push_back(frames_.at(f).frame);
+  for (const FrameKey& f : item.rgb) s.rgb_frames().push_back(frames_.at(f).frame);
+  return s;
+}
+
+Status Table::Sample(size_t batch_size, std::chrono::nanoseconds timeout, SampledBatch* out) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock<std::mutex> lock(mu_);
+  SampledBatch batch;
+  for (size_t i = 0; i < batch_size; ++i) {
+    if (closed_) return Status::Unavailable("replay table closed");
+    const auto left = std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration::zero());
+    if (Status s = limiter_.AwaitCanSample(lock, left); !s.ok()) return s;
+    const SampledKey picked = sampler_->Sample(rng_);
+    batch.keys.push_back(picked.key);
+    batch.probabilities.push_back(picked.probability);
+    batch.sequences.push_back(AssembleLocked(items_.at(picked.key)));
+    limiter_.Sampled();
+  }
+  batch.table_size = items_.size();
+  batch.importance_exponent = AnnealedImportanceExponent(
+      config_.importance_exponent, static_cast<int64_t>(stats_.sampled_items), config_.importance_anneal_samples);
+  batch.importance_weights = ImportanceWeights(batch.probabilities, batch.table_size, batch.importance_exponent);
+  stats_.sampled_items += batch_size;
+  *out = std::move(batch);
+  return Status::Ok();
+}
+
+void Table::UpdatePriorities(const std::vector<uint64_t>& keys, const std::vector<double>& priorities) {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (size_t i = 0; i < keys.size() && i < priorities.size(); ++i) {
+    auto it = items_.find(keys[i]);
+    if (it == items_.end()) {
+      ++stats_.unknown_priority_keys;
+      continue;
+    }
+    it->second.priority = std::max(priorities[i], kMinPriority);
+    max_priority_ = std::max(max_priority_, it->second.priority);
+    sampler_->Update(keys[i], it->second.priority);
+    ++stats_.priority_updates;
+  }
+}
+
+void Table::Close() {
+  std::lock_guard<std::mutex> lock(mu_);
+  closed_ = true;
+  limiter_.Cancel();
+}
+
+TableStats Table::stats() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  TableStats s = stats_;
+  s.items = items_.size();
+  s.frames = frames_.size();
+  return s;
+}
+
+Status Table::Checkpoint(const std::string& dir) const {
+  std::string data(kMagic);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    Put(&data, next_key_);
+    Put(&data, max_priority_);
+    Put(&data, limiter_.inserts());
+    Put(&data, limiter_.samples());
+    Put(&data, stats_.sampled_items);
+    Put(&data, static_cast<uint64_t>(items_.size()));
+    std::vector<uint64_t> keys;
+    for (const auto& [k, item] : items_) keys.push_back(k);
+    std::sort(keys.begin(), keys.end());  // insertion order: keys increase
+    for (uint64_t k : keys) {
+      const Item& item = items_.at(k);
+      const std::vector<uint8_t> bytes = SerializeMessage(AssembleLocked(item));
+      Put(&data, k);
+      Put(&data, item.priority);
+      Put(&data, static_cast<uint64_t>(bytes.size()));
+      data.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    }
+  }
+  const fs::path final_dir(dir), tmp(dir + ".tmp-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) return Status::Internal("cannot create " + tmp.string() + ": " + ec.message());
+  {
+    std::ofstream out(tmp / "table.bin", std::ios::binary);
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    if (!out) return Status::Internal("cannot write " + (tmp / "table.bin").string());
+  }
+  SyncPath(tmp / "table.bin");
+  {
+    std::ofstream done(tmp / "DONE");
+    done << data.size() << " " << std::hex << Crc32(data.data(), data.size()) << "\n";
+  }
+  SyncPath(tmp / "DONE");
+  SyncPath(tmp);
+  fs::remove_all(final_dir, ec);
+  fs::rename(tmp, final_dir, ec);
+  if (ec) return Status::Internal("cannot rename checkpoint into place: " + ec.message());
+  SyncPath(final_dir.has_parent_path() ? final_dir.parent_path() : fs::path("."));
+  return Status::Ok();
+}
+
+Status Table::Restore(const std::string& dir) {
+  const fs::path root(dir);
+  std::ifstream done(root / "DONE");
+  uint64_t size = 0;
+  uint32_t crc = 0;
+  if (!(done >> size >> std::hex >> crc)) {
+    return Status::DataLoss("replay checkpoint " + dir + " is incomplete (no DONE marker)");
+  }
+  std::ifstream in(root / "table.bin", std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string data = buffer.str();
+  if (data.size() != size || Crc32(data.data(), data.size()) != crc) {
+    return Status::DataLoss("replay checkpoint " + dir + ": table.bin does not match its DONE marker");
+  }
+  if (data.compare(0, std::strlen(kMagic), kMagic) != 0) return Status::DataLoss("not a replay checkpoint");
+  size_t pos = std::strlen(kMagic);
+  uint64_t next_key = 0, sampled = 0, count = 0;
+  double max_priority = 0;
+  int64_t inserts = 0, samples = 0;
+  if (!Get(data, &pos, &next_key) || !Get(data, &pos, &max_priority) || !Get(data, &pos, &inserts) ||
+      !Get(data, &pos, &samples) || !Get(data, &pos, &sampled) || !Get(data, &pos, &count)) {
+    return Status::DataLoss("replay checkpoint header truncated");
+  }
+  std::vector<std::tuple<uint64_t, double, msg::Sequence>> entries;
+  for (uint64_t i = 0; i < count; ++i) {
+    uint64_t key = 0, length = 0;
+    double priority = 0;
+    if (!Get(data, &pos, &key) || !Get(data, &pos, &priority) || !Get(data, &pos, &length) ||
+        pos + length > data.size()) {
+      return Status::DataLoss("replay checkpoint item truncated");
+    }
+    msg::Sequence s;
+    if (!DeserializeMessage(reinterpret_cast<const uint8_t*>(data.data() + pos), length, &s)) {
+      return Status::DataLoss("replay checkpoint item does not decode");
+    }
+    pos += length;
+    entries.emplace_back(key, priority, std::move(s));
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto it = items_.begin(); it != items_.end(); it = items_.begin()) DeleteLocked(it->first);
+  while (remover_.PopOldest()) {
+  }
+  for (const auto& [key, priority, s] : entries) InsertLocked(s, priority, key);
+  next_key_ = next_key;
+  max_priority_ = max_priority;
+  stats_.sampled_items = sampled;
+  stats_.inserts = static_cast<uint64_t>(inserts);
+  limiter_.Reset(inserts, samples);
+  return Status::Ok();
+}
+
+}  // namespace trackgym::replay
