@@ -3,9 +3,15 @@
 add_library(trackgym_replay STATIC
   src/prioritized_sampler.cc
   src/rate_limiter.cc
+  src/replay_service.cc
   src/sum_tree.cc
   src/table.cc
   src/uniform_sampler.cc)
 target_include_directories(trackgym_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackgym_replay PUBLIC trackgym_common)
 trackgym_strict_warnings(trackgym_replay)
+
+add_executable(trackgym-replay tools/trackgym_replay_main.cc)
+target_link_libraries(trackgym-replay PRIVATE trackgym_replay trackgym_config CLI11::CLI11)
+trackgym_strict_warnings(trackgym-replay)
+install(TARGETS trackgym-replay RUNTIME DESTINATION bin)

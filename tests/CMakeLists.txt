@@ -63,3 +63,13 @@ add_executable(replay_tests replay/sampler_test.cc replay/table_test.cc)
 target_link_libraries(replay_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
 trackgym_strict_warnings(replay_tests)
 gtest_discover_tests(replay_tests TEST_PREFIX "replay." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The replay server process over DDS.
+add_executable(replay_service_tests dds/replay_service_test.cc)
+target_include_directories(replay_service_tests PRIVATE dds)
+target_compile_definitions(replay_service_tests PRIVATE
+  DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>")
+target_link_libraries(replay_service_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
+add_dependencies(replay_service_tests dds_peer trackgym-replay)
+trackgym_strict_warnings(replay_service_tests)
+gtest_discover_tests(replay_service_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

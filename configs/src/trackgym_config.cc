@@ -11,6 +11,7 @@ void TrackGymConfig::Validate() const {
   ValidateSection("env", env);
   ValidateSection("model", model);
   ValidateSection("learner", learner);
+  ValidateSection("replay", replay);
   ConfigCheck(model.height == env.camera.height, "model.height", std::to_string(model.height),
               "must equal env.camera.height (" + std::to_string(env.camera.height) + ")");
   ConfigCheck(model.width == env.camera.width, "model.width", std::to_string(model.width),

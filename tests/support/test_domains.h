@@ -10,4 +10,6 @@ inline constexpr int kMalformed = 162;
 inline constexpr int kCleanShutdown = 163;
 inline constexpr int kDiscoveryServer = 164;
 inline constexpr int kSignalStop = 165;
+inline constexpr int kReplayService = 166;
+inline constexpr int kReplayKill = 167;
 }  // namespace trackgym::testing::domains

@@ -5,6 +5,7 @@
 #include "trackgym/common/logging_config.h"
 #include "trackgym/common/transport_config.h"
 #include "trackgym/learner/learner_config.h"
+#include "trackgym/replay/replay_config.h"
 #include "trackgym/sim/env_config.h"
 
 namespace trackgym {
@@ -15,6 +16,7 @@ struct TrackGymConfig {
   sim::EnvConfig env;
   learner::ModelConfig model;
   learner::LearningConfig learner;
+  replay::ReplayConfig replay;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -23,6 +25,7 @@ struct TrackGymConfig {
     a->Visit("env", &env);
     a->Visit("model", &model);
     a->Visit("learner", &learner);
+    a->Visit("replay", &replay);
   }
   // Each section's Validate(), then that the network fits the environment.
   void Validate() const;

@@ -1,0 +1,32 @@
+#pragma once
+// ReplayConfig: the `replay` section of a run's YAML file.
+
+#include <string>
+
+#include "trackgym/replay/table_config.h"
+
+namespace trackgym::replay {
+
+struct ReplayConfig {
+  TableConfig table;
+  std::string checkpoint_dir;       // empty: no checkpoints
+  double checkpoint_period_s = 600; // and one on SIGINT/SIGTERM
+  int keep_checkpoints = 2;
+  double status_period_s = 1.0;
+  int max_credits_per_learner = 8;  // batches prepared ahead per learner
+
+  template <typename A> void Serialize(A* a) {
+    a->Visit("table", &table);
+    a->Visit("checkpoint_dir", &checkpoint_dir);
+    a->Visit("checkpoint_period_s", &checkpoint_period_s);
+    a->Visit("keep_checkpoints", &keep_checkpoints);
+    a->Visit("status_period_s", &status_period_s);
+    a->Visit("max_credits_per_learner", &max_credits_per_learner);
+  }
+  void Validate() const;
+};
+
+// The newest checkpoint-N directory in `dir` with a DONE marker; "" if none.
+std::string LatestCheckpoint(const std::string& dir);
+
+}  // namespace trackgym::replay

@@ -1,0 +1,63 @@
+#pragma once
+// ReplayService: the replay table served over DDS.
+//  - experience sequences from any number of actors are validated (bad ones
+//    counted by reason and dropped) and inserted; while the rate limiter
+//    holds inserts back, the DDS history fills and pushes back on actors;
+//  - sample requests give a learner credits; batches are sampled and sent
+//    ahead while credits last (prefetch);
+//  - priority updates are applied (keys evicted meanwhile are counted);
+//  - a status heartbeat (size, inserts/s, samples/s, rejections) is
+//    published every status period; checkpoints are written periodically.
+// Start() spawns its threads; Stop() wakes and joins them (thread-safe,
+// idempotent). Construction throws std::runtime_error when DDS refuses.
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "trackgym/common/application.h"
+#include "trackgym/common/dds_participant.h"
+#include "trackgym/common/topic_reader.h"
+#include "trackgym/common/topic_writer.h"
+#include "trackgym/replay/replay_config.h"
+#include "trackgym/replay/table.h"
+
+namespace trackgym::replay {
+
+class ReplayService {
+ public:
+  ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table, const ReplayConfig& config);
+  ~ReplayService();
+
+  void Start();
+  void Stop();
+  // Writes a checkpoint now (if checkpoint_dir is set) and prunes old ones.
+  Status CheckpointNow();
+
+ private:
+  void IngestLoop();
+  void ServeLoop();
+  void PriorityLoop();
+  void StatusLoop();
+  void PublishStatus(double uptime_s);
+
+  std::shared_ptr<DdsParticipant> participant_;
+  Table* table_;
+  ReplayConfig config_;
+  TopicReader<msg::Sequence> experience_;
+  TopicReader<msg::SampleRequest> requests_;
+  TopicReader<msg::PriorityUpdate> priorities_;
+  TopicWriter<msg::SampleBatch> batches_;
+  TopicWriter<msg::ProcessStatus> status_;
+  StopToken stop_;
+  std::vector<std::thread> threads_;
+  std::mutex checkpoint_mu_;
+  uint64_t checkpoints_written_ = 0;
+  std::atomic<uint64_t> batches_sent_{0};
+  std::atomic<uint64_t> rejected_updates_{0};
+};
+
+}  // namespace trackgym::replay

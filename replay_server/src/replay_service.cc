@@ -1,0 +1,209 @@
+#include "trackgym/replay/replay_service.h"
+
+#include <trackgym/msg/Common.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "trackgym/common/config_error.h"
+#include "trackgym/common/message_validation.h"
+
+namespace trackgym::replay {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+void ReplayConfig::Validate() const {
+  ValidateSection("table", table);
+  ConfigCheck(checkpoint_period_s > 0, "checkpoint_period_s", std::to_string(checkpoint_period_s), "must be > 0");
+  ConfigCheck(keep_checkpoints >= 1, "keep_checkpoints", std::to_string(keep_checkpoints), "must be >= 1");
+  ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
+  ConfigCheck(max_credits_per_learner >= 1 && max_credits_per_learner <= 64, "max_credits_per_learner",
+              std::to_string(max_credits_per_learner), "must be in [1, 64]");
+}
+
+namespace {
+
+// checkpoint-N directories of `dir` with a DONE marker, oldest first.
+std::vector<std::pair<uint64_t, fs::path>> Checkpoints(const std::string& dir) {
+  std::vector<std::pair<uint64_t, fs::path>> found;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("checkpoint-", 0) != 0 || name.find(".tmp") != std::string::npos) continue;
+    if (!fs::is_regular_file(entry.path() / "DONE")) continue;
+    found.emplace_back(std::stoull(name.substr(11)), entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+}  // namespace
+
+std::string LatestCheckpoint(const std::string& dir) {
+  const auto found = Checkpoints(dir);
+  return found.empty() ? "" : found.back().second.string();
+}
+
+ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table,
+                             const ReplayConfig& config)
+    : participant_(participant),
+      table_(table),
+      config_(config),
+      experience_(participant, topics::kExperience, [](const msg::Sequence& s) { return ValidateSequence(s); }),
+      requests_(participant, topics::kSampleRequests,
+                [](const msg::SampleRequest& r) { return ValidateSampleRequest(r); }),
+      priorities_(participant, topics::kPriorityUpdates,
+                  [](const msg::PriorityUpdate& u) { return ValidatePriorityUpdate(u); }),
+      batches_(participant, topics::kSampleBatches),
+      status_(participant, topics::kStatus) {
+  if (!config_.checkpoint_dir.empty()) {
+    const auto found = Checkpoints(config_.checkpoint_dir);
+    if (!found.empty()) checkpoints_written_ = found.back().first;
+  }
+}
+
+ReplayService::~ReplayService() { Stop(); }
+
+void ReplayService::Start() {
+  threads_.emplace_back([this] { IngestLoop(); });
+  threads_.emplace_back([this] { ServeLoop(); });
+  threads_.emplace_back([this] { PriorityLoop(); });
+  threads_.emplace_back([this] { StatusLoop(); });
+}
+
+void ReplayService::Stop() {
+  stop_.Stop();
+  experience_.Close();
+  requests_.Close();
+  priorities_.Close();
+  for (auto& t : threads_) t.join();
+  threads_.clear();
+}
+
+void ReplayService::IngestLoop() {
+  msg::Sequence sequence;
+  while (!stop_.stopped()) {
+    if (!experience_.Take(100ms, &sequence).ok()) continue;
+    // Waits here while the rate limiter holds inserts back (back-pressure).
+    while (!stop_.stopped()) {
+      const Status s = table_->Insert(sequence, 100ms);
+      if (s.ok()) break;
+      if (s.code() != StatusCode::kTimeout) return;  // closed
+    }
+  }
+}
+
+void ReplayService::ServeLoop() {
+  std::map<std::string, std::pair<msg::SampleRequest, uint32_t>> credits;  // learner → (request, credits)
+  while (!stop_.stopped()) {
+    msg::SampleRequest request;
+    const bool waiting = std::any_of(credits.begin(), credits.end(), [](const auto& c) { return c.second.second > 0; });
+    while (requests_.Take(waiting ? 0ms : 100ms, &request).ok()) {
+      auto& entry = credits[request.learner_id()];
+      entry.first = request;
+      entry.second = std::min<uint32_t>(entry.second + request.credits(),
+                                        static_cast<uint32_t>(config_.max_credits_per_learner));
+      if (stop_.stopped()) return;
+    }
+    for (auto& [learner, entry] : credits) {
+      if (entry.second == 0 || stop_.stopped()) continue;
+      SampledBatch sampled;
+      const Status s = table_->Sample(entry.first.batch_size(), 100ms, &sampled);
+      if (s.code() == StatusCode::kUnavailable) return;
+      if (!s.ok()) continue;
+      msg::SampleBatch batch;
+      batch.schema_version(msg::WIRE_SCHEMA_VERSION);
+      batch.learner_id(learner);
+      batch.request_id(entry.first.request_id());
+      batch.table_size(sampled.table_size);
+      batch.keys(sampled.keys);
+      batch.probabilities(sampled.probabilities);
+      batch.importance_weights(sampled.importance_weights);
+      batch.sequences(std::move(sampled.sequences));
+      if (batches_.Write(batch).ok()) {
+        --entry.second;
+        ++batches_sent_;
+      }
+    }
+  }
+}
+
+void ReplayService::PriorityLoop() {
+  msg::PriorityUpdate update;
+  while (!stop_.stopped()) {
+    if (!priorities_.Take(100ms, &update).ok()) continue;
+    table_->UpdatePriorities(std::vector<uint64_t>(update.keys().begin(), update.keys().end()),
+                             update.priorities());
+  }
+}
+
+void ReplayService::StatusLoop() {
+  const auto start = std::chrono::steady_clock::now();
+  auto next_checkpoint = start + std::chrono::duration<double>(config_.checkpoint_period_s);
+  while (!stop_.WaitFor(std::chrono::duration<double>(config_.status_period_s))) {
+    const auto now = std::chrono::steady_clock::now();
+    PublishStatus(std::chrono::duration<double>(now - start).count());
+    if (now >= next_checkpoint) {
+      if (Status s = CheckpointNow(); !s.ok()) spdlog::error("replay checkpoint failed: {}", s.ToString());
+      next_checkpoint = now + std::chrono::duration<double>(config_.checkpoint_period_s);
+    }
+  }
+}
+
+void ReplayService::PublishStatus(double uptime_s) {
+  const TableStats t = table_->stats();
+  msg::ProcessStatus status;
+  status.schema_version(msg::WIRE_SCHEMA_VERSION);
+  status.role("replay");
+  status.instance("replay-" + std::to_string(::getpid()));
+  char host[256] = {};
+  gethostname(host, sizeof(host) - 1);
+  status.host(host);
+  status.pid(static_cast<uint32_t>(::getpid()));
+  status.uptime_s(uptime_s);
+  auto add = [&](const std::string& name, double value) {
+    msg::Counter c;
+    c.name(name);
+    c.value(value);
+    status.counters().push_back(c);
+  };
+  add("items", static_cast<double>(t.items));
+  add("steps", static_cast<double>(t.steps));
+  add("bytes", static_cast<double>(t.bytes));
+  add("frames", static_cast<double>(t.frames));
+  add("inserts", static_cast<double>(t.inserts));
+  add("sampled_items", static_cast<double>(t.sampled_items));
+  add("evicted", static_cast<double>(t.evicted));
+  add("priority_updates", static_cast<double>(t.priority_updates));
+  add("unknown_priority_keys", static_cast<double>(t.unknown_priority_keys));
+  add("batches_sent", static_cast<double>(batches_sent_.load()));
+  add("checkpoints", static_cast<double>(checkpoints_written_));
+  const ReaderCounters rejected = experience_.counters();
+  add("rejected_sequences", static_cast<double>(rejected.rejected));
+  for (const auto& [reason, count] : rejected.rejected_by_reason) add("rejected: " + reason, static_cast<double>(count));
+  add("rejected_requests", static_cast<double>(requests_.counters().rejected));
+  add("rejected_priority_updates", static_cast<double>(priorities_.counters().rejected));
+  (void)status_.Write(status, 1000ms);
+}
+
+Status ReplayService::CheckpointNow() {
+  if (config_.checkpoint_dir.empty()) return Status::Ok();
+  std::lock_guard<std::mutex> lock(checkpoint_mu_);
+  std::error_code ec;
+  fs::create_directories(config_.checkpoint_dir, ec);
+  const std::string path = config_.checkpoint_dir + "/checkpoint-" + std::to_string(checkpoints_written_ + 1);
+  if (Status s = table_->Checkpoint(path); !s.ok()) return s;
+  ++checkpoints_written_;
+  auto found = Checkpoints(config_.checkpoint_dir);
+  while (found.size() > static_cast<size_t>(config_.keep_checkpoints)) {
+    fs::remove_all(found.front().second, ec);
+    found.erase(found.begin());
+  }
+  spdlog::info("replay checkpoint {} ({} items)", path, table_->stats().items);
+  return Status::Ok();
+}
+
+}  // namespace trackgym::replay

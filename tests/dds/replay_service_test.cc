@@ -1,0 +1,158 @@
+// trackgym-replay as a process, fed by two actor-like publishers and a
+// malformed one, sampled by a learner-like process (this test), with
+// priority updates, a final checkpoint on SIGTERM and a restore.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <set>
+
+#include "child_process.h"
+#include "log_guard.h"
+#include "message_kinds.h"
+#include "test_domains.h"
+#include "trackgym/common/topic_reader.h"
+#include "trackgym/common/topic_writer.h"
+#include "trackgym/replay/replay_config.h"
+#include "trackgym/replay/table.h"
+
+namespace trackgym::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+double Counter(const msg::ProcessStatus& s, const std::string& name) {
+  for (const auto& c : s.counters()) {
+    if (c.name() == name) return c.value();
+  }
+  return -1;
+}
+
+// Takes status heartbeats until `done(status)` holds; false on timeout.
+template <typename Done>
+bool AwaitStatus(TopicReader<msg::ProcessStatus>& reader, Done&& done, std::chrono::seconds timeout,
+                 msg::ProcessStatus* last) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (reader.Take(500ms, last).ok() && last->role() == "replay" && done(*last)) return true;
+  }
+  return false;
+}
+
+std::vector<std::string> ReplayArgs(const std::string& dir, bool restore,
+                                    const std::string& checkpoint_period = "600") {
+  std::vector<std::string> args{REPLAY_SERVER_PATH,
+                                "--set", "transport.domain_id=" + std::to_string(domains::kReplayService),
+                                "--set", "replay.table.min_size_to_sample=10",
+                                "--set", "replay.table.samples_per_insert=1",
+                                "--set", "replay.table.error_buffer=100000",
+                                "--set", "replay.status_period_s=0.2",
+                                "--set", "replay.checkpoint_dir=" + dir,
+                                "--set", "replay.checkpoint_period_s=" + checkpoint_period};
+  if (restore) args.push_back("--restore");
+  return args;
+}
+
+class ReplayServiceTest : public TrackGymTest {};
+
+TEST_F(ReplayServiceTest, ActorsFeedItLearnerSamplesItAndItCheckpointsOnSigterm) {
+  TempDir dir;
+  const int domain = domains::kReplayService;
+  ChildProcess replay(ReplayArgs(dir.path(), false));
+  std::vector<std::unique_ptr<ChildProcess>> actors;
+  for (const char* seed : {"1", "2"}) {
+    actors.push_back(std::make_unique<ChildProcess>(std::vector<std::string>{
+        DDS_PEER_PATH, "publish", "--domain", std::to_string(domain), "--kind", "sequence", "--seed", seed,
+        "--count", "40"}));
+  }
+  actors.push_back(std::make_unique<ChildProcess>(std::vector<std::string>{
+      DDS_PEER_PATH, "publish-malformed", "--domain", std::to_string(domain), "--seed", "5"}));
+
+  TransportConfig transport;
+  transport.domain_id = domain;
+  auto participant = std::make_shared<DdsParticipant>(transport, "learner-like");
+  TopicReader<msg::ProcessStatus> status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate);
+  msg::ProcessStatus last;
+  ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "inserts") == 85; }, 60s, &last))
+      << "inserts " << Counter(last, "inserts");
+  EXPECT_EQ(Counter(last, "rejected_sequences"), 4);
+  EXPECT_EQ(Counter(last, "rejected: NaN or infinite reward"), 1);
+  for (auto& a : actors) EXPECT_EQ(a->Wait(30s), 0);
+
+  // Sample three batches on credit, then send their priorities back.
+  TopicWriter<msg::SampleRequest> requests(participant, topics::kSampleRequests);
+  TopicReader<msg::SampleBatch> batches(participant, topics::kSampleBatches, &Kind<msg::SampleBatch>::Validate);
+  TopicWriter<msg::PriorityUpdate> priorities(participant, topics::kPriorityUpdates);
+  ASSERT_TRUE(requests.WaitForReaders(1, 30s).ok());
+  ASSERT_TRUE(batches.WaitForWriters(1, 30s).ok());
+  msg::SampleRequest request = MakeSampleRequest(3, 1);
+  request.learner_id("learner-like");
+  request.batch_size(8);
+  request.credits(3);
+  ASSERT_TRUE(requests.Write(request).ok());
+  msg::PriorityUpdate update = MakePriorityUpdate(3, 1, 0);
+  std::set<uint32_t> actors_seen;
+  for (int i = 0; i < 3; ++i) {
+    msg::SampleBatch batch;
+    ASSERT_TRUE(batches.Take(30s, &batch).ok()) << "batch " << i;
+    EXPECT_EQ(batch.learner_id(), "learner-like");
+    EXPECT_EQ(batch.table_size(), 85u);
+    ASSERT_EQ(batch.keys().size(), 8u);
+    for (size_t k = 0; k < batch.keys().size(); ++k) {
+      actors_seen.insert(batch.sequences()[k].actor_id());
+      update.keys().push_back(batch.keys()[k]);
+      update.priorities().push_back(0.5 + k);
+    }
+  }
+  EXPECT_EQ(batches.counters().rejected, 0u);
+  for (uint32_t a : actors_seen) EXPECT_TRUE(a == 1 || a == 2 || a == 5) << a;
+  ASSERT_TRUE(priorities.Write(update).ok());
+  ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "priority_updates") >= 24; }, 30s, &last));
+  EXPECT_EQ(Counter(last, "batches_sent"), 3);
+
+  replay.Signal(SIGTERM);
+  ASSERT_EQ(replay.Wait(30s), 0) << "clean stop with a final checkpoint";
+  const std::string checkpoint = replay::LatestCheckpoint(dir.path());
+  ASSERT_FALSE(checkpoint.empty());
+  replay::Table restored(replay::TableConfig{});
+  ASSERT_TRUE(restored.Restore(checkpoint).ok());
+  EXPECT_EQ(restored.stats().items, 85u);
+
+  // A restarted server with --restore serves the same table.
+  ChildProcess again(ReplayArgs(dir.path(), true));
+  ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "items") == 85; }, 60s, &last));
+  again.Signal(SIGINT);
+  EXPECT_EQ(again.Wait(30s), 0);
+}
+
+TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
+  // Fast DDS reports the killed process's shared-memory ports as unhealthy.
+  ExpectLogContaining("[RTPS_TRANSPORT_SHM]");
+  TempDir dir;
+  const int domain = domains::kReplayKill;
+  auto args = ReplayArgs(dir.path(), false, "0.3");
+  args[2] = "transport.domain_id=" + std::to_string(domain);
+  ChildProcess replay(args);
+  ChildProcess actor({DDS_PEER_PATH, "publish", "--domain", std::to_string(domain), "--kind", "sequence",
+                      "--seed", "1", "--count", "20"});
+  TransportConfig transport;
+  transport.domain_id = domain;
+  auto participant = std::make_shared<DdsParticipant>(transport, "observer");
+  TopicReader<msg::ProcessStatus> status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate);
+  msg::ProcessStatus last;
+  ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "inserts") == 20; }, 60s, &last));
+  const double checkpoints_then = Counter(last, "checkpoints");
+  // A checkpoint written after all 20 arrived.
+  ASSERT_TRUE(AwaitStatus(status, [&](const auto& s) { return Counter(s, "checkpoints") > checkpoints_then; },
+                          30s, &last));
+  replay.Signal(SIGKILL);
+  ASSERT_EQ(replay.Wait(10s), 128 + SIGKILL);
+  EXPECT_EQ(actor.Wait(30s), 0);
+  replay::Table restored(replay::TableConfig{});
+  ASSERT_TRUE(restored.Restore(replay::LatestCheckpoint(dir.path())).ok());
+  EXPECT_EQ(restored.stats().items, 20u);
+  // The killed process could not remove its shared memory; clean what it left.
+  EXPECT_EQ(std::system("fastdds shm clean > /dev/null 2>&1"), 0);
+}
+
+}  // namespace
+}  // namespace trackgym::testing
