@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <filesystem>
 #include <set>
 
 #include "child_process.h"
@@ -150,8 +151,14 @@ TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
   replay::Table restored(replay::TableConfig{});
   ASSERT_TRUE(restored.Restore(replay::LatestCheckpoint(dir.path())).ok());
   EXPECT_EQ(restored.stats().items, 20u);
-  // The killed process could not remove its shared memory; clean what it left.
+  // The killed process could not remove its shared memory: clean its
+  // segments, and the port files of this test's own domain (7400 + 250·d).
   EXPECT_EQ(std::system("fastdds shm clean > /dev/null 2>&1"), 0);
+  for (int port = 7400 + 250 * domain; port < 7400 + 250 * (domain + 1); ++port) {
+    std::error_code ec;
+    std::filesystem::remove("/dev/shm/fastrtps_port" + std::to_string(port), ec);
+    std::filesystem::remove("/dev/shm/sem.fastrtps_port" + std::to_string(port) + "_mutex", ec);
+  }
 }
 
 }  // namespace
