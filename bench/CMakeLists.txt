@@ -10,3 +10,7 @@ trackgym_strict_warnings(sim_steps)
 add_executable(learner_updates learner_updates.cc)
 target_link_libraries(learner_updates PRIVATE trackgym_learning CLI11::CLI11)
 trackgym_strict_warnings(learner_updates)
+
+add_executable(replay_table replay_table.cc)
+target_link_libraries(replay_table PRIVATE trackgym_replay trackgym_test_support CLI11::CLI11)
+trackgym_strict_warnings(replay_table)
