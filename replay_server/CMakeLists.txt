@@ -1,6 +1,7 @@
 # replay_server/: the prioritized sequence replay (table, samplers, remover,
 # rate limiter, checkpoints) — testable without DDS.
 add_library(trackgym_replay STATIC
+  src/experience_log.cc
   src/prioritized_sampler.cc
   src/rate_limiter.cc
   src/replay_service.cc
@@ -15,3 +16,8 @@ add_executable(trackgym-replay tools/trackgym_replay_main.cc)
 target_link_libraries(trackgym-replay PRIVATE trackgym_replay trackgym_config CLI11::CLI11)
 trackgym_strict_warnings(trackgym-replay)
 install(TARGETS trackgym-replay RUNTIME DESTINATION bin)
+
+add_executable(trackgym-play tools/trackgym_play_main.cc)
+target_link_libraries(trackgym-play PRIVATE trackgym_replay CLI11::CLI11)
+trackgym_strict_warnings(trackgym-play)
+install(TARGETS trackgym-play RUNTIME DESTINATION bin)

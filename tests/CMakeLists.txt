@@ -59,7 +59,7 @@ trackgym_strict_warnings(learner_tests)
 gtest_discover_tests(learner_tests TEST_PREFIX "learner." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 
 # Replay table tests (no DDS).
-add_executable(replay_tests replay/sampler_test.cc replay/table_test.cc)
+add_executable(replay_tests replay/experience_log_test.cc replay/sampler_test.cc replay/table_test.cc)
 target_link_libraries(replay_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
 trackgym_strict_warnings(replay_tests)
 gtest_discover_tests(replay_tests TEST_PREFIX "replay." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -68,8 +68,9 @@ gtest_discover_tests(replay_tests TEST_PREFIX "replay." DISCOVERY_TIMEOUT 60 PRO
 add_executable(replay_service_tests dds/replay_service_test.cc)
 target_include_directories(replay_service_tests PRIVATE dds)
 target_compile_definitions(replay_service_tests PRIVATE
-  DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>")
+  DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
+  PLAY_PATH="$<TARGET_FILE:trackgym-play>")
 target_link_libraries(replay_service_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
-add_dependencies(replay_service_tests dds_peer trackgym-replay)
+add_dependencies(replay_service_tests dds_peer trackgym-replay trackgym-play)
 trackgym_strict_warnings(replay_service_tests)
 gtest_discover_tests(replay_service_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -22,6 +22,7 @@ void ReplayConfig::Validate() const {
   ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
   ConfigCheck(max_credits_per_learner >= 1 && max_credits_per_learner <= 64, "max_credits_per_learner",
               std::to_string(max_credits_per_learner), "must be in [1, 64]");
+  ConfigCheck(log_segment_mb >= 1, "log_segment_mb", std::to_string(log_segment_mb), "must be >= 1");
 }
 
 namespace {
@@ -59,6 +60,9 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
                   [](const msg::PriorityUpdate& u) { return ValidatePriorityUpdate(u); }),
       batches_(participant, topics::kSampleBatches),
       status_(participant, topics::kStatus) {
+  if (!config_.log_dir.empty()) {
+    log_ = std::make_unique<ExperienceLogWriter>(config_.log_dir, uint64_t(config_.log_segment_mb) << 20);
+  }
   if (!config_.checkpoint_dir.empty()) {
     const auto found = Checkpoints(config_.checkpoint_dir);
     if (!found.empty()) checkpoints_written_ = found.back().first;
@@ -87,6 +91,9 @@ void ReplayService::IngestLoop() {
   msg::Sequence sequence;
   while (!stop_.stopped()) {
     if (!experience_.Take(100ms, &sequence).ok()) continue;
+    if (log_) {
+      if (Status s = log_->Append(sequence); !s.ok()) spdlog::error("{}", s.ToString());
+    }
     // Waits here while the rate limiter holds inserts back (back-pressure).
     while (!stop_.stopped()) {
       const Status s = table_->Insert(sequence, 100ms);
@@ -181,6 +188,7 @@ void ReplayService::PublishStatus(double uptime_s) {
   add("unknown_priority_keys", static_cast<double>(t.unknown_priority_keys));
   add("batches_sent", static_cast<double>(batches_sent_.load()));
   add("checkpoints", static_cast<double>(checkpoints_written_));
+  if (log_) add("logged", static_cast<double>(log_->records()));
   const ReaderCounters rejected = experience_.counters();
   add("rejected_sequences", static_cast<double>(rejected.rejected));
   for (const auto& [reason, count] : rejected.rejected_by_reason) add("rejected: " + reason, static_cast<double>(count));

@@ -226,6 +226,21 @@ void Table::UpdatePriorities(const std::vector<uint64_t>& keys, const std::vecto
   }
 }
 
+void Table::Preload(const msg::Sequence& sequence) {
+  std::lock_guard<std::mutex> lock(mu_);
+  InsertLocked(sequence, sequence.initial_priority() > 0 ? sequence.initial_priority() : max_priority_, next_key_);
+  ++stats_.inserts;
+  EvictLocked();
+}
+
+void Table::BalanceRateLimiter() {
+  std::lock_guard<std::mutex> lock(mu_);
+  const auto inserts = static_cast<int64_t>(stats_.inserts);
+  const double centre = config_.samples_per_insert * static_cast<double>(config_.min_size_to_sample);
+  const double samples = std::max(0.0, static_cast<double>(inserts) * config_.samples_per_insert - centre);
+  limiter_.Reset(inserts, static_cast<int64_t>(samples));
+}
+
 void Table::Close() {
   std::lock_guard<std::mutex> lock(mu_);
   closed_ = true;

@@ -1,16 +1,19 @@
 // trackgym-replay: the prioritized replay server process.
 //
-//   trackgym-replay --config configs/basic.yaml [--set replay.table.max_steps=200000] [--restore]
+//   trackgym-replay --config configs/basic.yaml [--set replay.table.max_steps=200000]
+//                   [--restore] [--preload LOG_DIR]
 //
 // Serves until SIGINT/SIGTERM, then writes a final checkpoint (when
 // replay.checkpoint_dir is set), deletes its DDS entities and exits 0.
-// --restore starts from the newest complete checkpoint in checkpoint_dir.
+// --restore starts from the newest complete checkpoint in checkpoint_dir;
+// --preload inserts every good record of an experience log first.
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/message_validation.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/replay/replay_service.h"
 
@@ -19,7 +22,7 @@ namespace {
 
 class ReplayApp : public Application {
  public:
-  ReplayApp(const TrackGymConfig& config, bool restore)
+  ReplayApp(const TrackGymConfig& config, bool restore, const std::string& preload)
       : table_(config.replay.table),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-replay")) {
     if (restore) {
@@ -31,6 +34,18 @@ class ReplayApp : public Application {
       } else {
         spdlog::info("restored {} items from {}", table_.stats().items, latest);
       }
+    }
+    if (!preload.empty()) {
+      LogReadReport report;
+      const Status s = ReadExperienceLog(preload, [&](msg::Sequence&& seq) {
+        if (ValidateSequence(seq).empty()) table_.Preload(seq);
+        return true;
+      }, &report);
+      if (!s.ok()) throw std::runtime_error("--preload: " + s.ToString());
+      for (const auto& p : report.problems) spdlog::warn("--preload: {}", p);
+      table_.BalanceRateLimiter();
+      spdlog::info("preloaded {} sequences from {} ({} corrupt, {} torn)", report.records, preload,
+                   report.corrupt, report.torn);
     }
     service_ = std::make_unique<ReplayService>(participant_, &table_, config.replay);
   }
@@ -65,17 +80,19 @@ int main(int argc, char** argv) {
   std::string config_path;
   std::vector<std::string> overrides;
   bool restore = false;
+  std::string preload;
   CLI::App cli("TrackGym prioritized replay server");
   cli.add_option("--config", config_path, "run config YAML (default: built-in defaults)");
   cli.add_option("--set", overrides, "override a config key, e.g. --set replay.table.max_steps=50000");
   cli.add_flag("--restore", restore, "start from the newest complete checkpoint");
+  cli.add_option("--preload", preload, "warm start: insert every sequence of this experience log");
   CLI11_PARSE(cli, argc, argv);
   try {
     const auto config = config_path.empty()
                             ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(overrides)
                             : trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-replay");
-    trackgym::replay::ReplayApp app(config, restore);
+    trackgym::replay::ReplayApp app(config, restore, preload);
     return trackgym::RunUntilShutdownSignal(app);
   } catch (const trackgym::ConfigError& e) {
     std::fprintf(stderr, "trackgym-replay: %s\n", e.what());

@@ -13,6 +13,7 @@
 #include "test_domains.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
+#include "trackgym/replay/experience_log.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/replay/table.h"
 
@@ -48,7 +49,8 @@ std::vector<std::string> ReplayArgs(const std::string& dir, bool restore,
                                 "--set", "replay.table.error_buffer=100000",
                                 "--set", "replay.status_period_s=0.2",
                                 "--set", "replay.checkpoint_dir=" + dir,
-                                "--set", "replay.checkpoint_period_s=" + checkpoint_period};
+                                "--set", "replay.checkpoint_period_s=" + checkpoint_period,
+                                "--set", "replay.log_dir=" + dir + "/log"};
   if (restore) args.push_back("--restore");
   return args;
 }
@@ -117,6 +119,9 @@ TEST_F(ReplayServiceTest, ActorsFeedItLearnerSamplesItAndItCheckpointsOnSigterm)
   replay::Table restored(replay::TableConfig{});
   ASSERT_TRUE(restored.Restore(checkpoint).ok());
   EXPECT_EQ(restored.stats().items, 85u);
+  replay::LogReadReport log;
+  ASSERT_TRUE(replay::ReadExperienceLog(dir.path() + "/log", [](msg::Sequence&&) { return true; }, &log).ok());
+  EXPECT_EQ(log.records, 85u) << "every valid sequence logged";
 
   // A restarted server with --restore serves the same table.
   ChildProcess again(ReplayArgs(dir.path(), true));
@@ -159,6 +164,29 @@ TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
     std::filesystem::remove("/dev/shm/fastrtps_port" + std::to_string(port), ec);
     std::filesystem::remove("/dev/shm/sem.fastrtps_port" + std::to_string(port) + "_mutex", ec);
   }
+}
+
+TEST_F(ReplayServiceTest, PlayRepublishesALoggedStreamBitExact) {
+  TempDir dir;
+  {
+    replay::ExperienceLogWriter log(dir.path() + "/log", 50000);
+    for (int i = 0; i < 30; ++i) ASSERT_TRUE(log.Append(MakeSequence(4, i * 10)).ok());
+  }
+  const int domain = domains::kPlay;
+  TransportConfig transport;
+  transport.domain_id = domain;
+  auto participant = std::make_shared<DdsParticipant>(transport, "listener");
+  TopicReader<msg::Sequence> reader(participant, topics::kExperience, &Kind<msg::Sequence>::Validate);
+  ChildProcess play({PLAY_PATH, "--log", dir.path() + "/log", "--rate", "300", "--set",
+                     "transport.domain_id=" + std::to_string(domain)});
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < 30; ++i) {
+    msg::Sequence s;
+    ASSERT_TRUE(reader.Take(30s, &s).ok()) << i;
+    EXPECT_EQ(SerializeToBytes(s), SerializeToBytes(MakeSequence(4, i * 10)));
+  }
+  EXPECT_GE(std::chrono::steady_clock::now() - start, 90ms) << "30 at 300/s take ~0.1 s";
+  EXPECT_EQ(play.Wait(30s), 0);
 }
 
 }  // namespace

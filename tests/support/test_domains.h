@@ -12,4 +12,5 @@ inline constexpr int kDiscoveryServer = 164;
 inline constexpr int kSignalStop = 165;
 inline constexpr int kReplayService = 166;
 inline constexpr int kReplayKill = 167;
+inline constexpr int kPlay = 168;
 }  // namespace trackgym::testing::domains

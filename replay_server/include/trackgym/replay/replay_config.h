@@ -14,6 +14,8 @@ struct ReplayConfig {
   int keep_checkpoints = 2;
   double status_period_s = 1.0;
   int max_credits_per_learner = 8;  // batches prepared ahead per learner
+  std::string log_dir;              // experience log of every inserted sequence; empty: off
+  int log_segment_mb = 256;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("table", &table);
@@ -22,6 +24,8 @@ struct ReplayConfig {
     a->Visit("keep_checkpoints", &keep_checkpoints);
     a->Visit("status_period_s", &status_period_s);
     a->Visit("max_credits_per_learner", &max_credits_per_learner);
+    a->Visit("log_dir", &log_dir);
+    a->Visit("log_segment_mb", &log_segment_mb);
   }
   void Validate() const;
 };

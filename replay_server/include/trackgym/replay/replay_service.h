@@ -7,7 +7,8 @@
 //    ahead while credits last (prefetch);
 //  - priority updates are applied (keys evicted meanwhile are counted);
 //  - a status heartbeat (size, inserts/s, samples/s, rejections) is
-//    published every status period; checkpoints are written periodically.
+//    published every status period; checkpoints are written periodically;
+//  - with log_dir set, every valid sequence is appended to the experience log.
 // Start() spawns its threads; Stop() wakes and joins them (thread-safe,
 // idempotent). Construction throws std::runtime_error when DDS refuses.
 
@@ -22,6 +23,7 @@
 #include "trackgym/common/dds_participant.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
+#include "trackgym/replay/experience_log.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/replay/table.h"
 
@@ -52,6 +54,7 @@ class ReplayService {
   TopicReader<msg::PriorityUpdate> priorities_;
   TopicWriter<msg::SampleBatch> batches_;
   TopicWriter<msg::ProcessStatus> status_;
+  std::unique_ptr<ExperienceLogWriter> log_;  // written by the ingest thread only
   StopToken stop_;
   std::vector<std::thread> threads_;
   std::mutex checkpoint_mu_;

@@ -69,6 +69,11 @@ class Table {
   Status Sample(size_t batch_size, std::chrono::nanoseconds timeout, SampledBatch* out);
   // Keys no longer in the table are skipped and counted.
   void UpdatePriorities(const std::vector<uint64_t>& keys, const std::vector<double>& priorities);
+  // Offline warm start (from an experience log): inserts without waiting on
+  // the rate limiter; BalanceRateLimiter() afterwards centres it so that
+  // both actors and learner may proceed.
+  void Preload(const msg::Sequence& sequence);
+  void BalanceRateLimiter();
   void Close();
 
   TableStats stats() const;

@@ -1,0 +1,66 @@
+#pragma once
+// The experience log: every inserted sequence appended to segmented files,
+// one record each — [magic "TGXR" | payload length | CRC-32 of payload |
+// payload = the sequence's CDR bytes] — so that a stream can be replayed
+// offline (preloading a table, or `trackgym-play` re-publishing it).
+//
+// A torn or corrupt record (a crash mid-write, a bad disk) is detected by
+// its length and CRC, reported and skipped; everything before it is kept.
+// Writer and reader are each for one thread.
+
+#include <trackgym/msg/Experience.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "trackgym/common/status.h"
+
+namespace trackgym::replay {
+
+class ExperienceLogWriter {
+ public:
+  // Appends to a new segment in `dir` (created if needed), after any
+  // existing ones; a segment is closed once it exceeds `segment_bytes`.
+  // Throws std::runtime_error when `dir` cannot be written.
+  ExperienceLogWriter(const std::string& dir, uint64_t segment_bytes);
+  ~ExperienceLogWriter();
+  ExperienceLogWriter(const ExperienceLogWriter&) = delete;
+  ExperienceLogWriter& operator=(const ExperienceLogWriter&) = delete;
+
+  // The record is handed to the OS before this returns (it survives a kill
+  // of the process; fsync on Flush or segment change).
+  Status Append(const msg::Sequence& sequence);
+  Status Flush();
+  uint64_t records() const { return records_; }
+
+ private:
+  Status OpenNextSegment();
+
+  std::string dir_;
+  uint64_t segment_bytes_;
+  std::FILE* file_ = nullptr;
+  uint64_t segment_size_ = 0;
+  uint64_t next_segment_ = 1;
+  uint64_t records_ = 0;
+};
+
+struct LogReadReport {
+  uint64_t records = 0;    // good records delivered
+  uint64_t corrupt = 0;    // records skipped for a bad CRC or undecodable payload
+  uint64_t torn = 0;       // segments ending in an incomplete record
+  uint64_t skipped_bytes = 0;
+  std::vector<std::string> problems;  // one line each: segment, offset, what
+};
+
+// Calls `on_record` for every good record of every segment in `dir`, in
+// order; stops early when it returns false. Missing dir: kNotFound.
+Status ReadExperienceLog(const std::string& dir, const std::function<bool(msg::Sequence&&)>& on_record,
+                         LogReadReport* report);
+
+// The segment files of `dir`, in order.
+std::vector<std::string> LogSegments(const std::string& dir);
+
+}  // namespace trackgym::replay
