@@ -6,6 +6,26 @@
 
 namespace trackgym {
 
+namespace {
+
+// One zstd context per thread, reused: creating one per frame (what
+// ZSTD_compress does) clears ~1 MB of tables each time and dominated ingest.
+struct ZstdContexts {
+  ZSTD_CCtx* compress = ZSTD_createCCtx();
+  ZSTD_DCtx* decompress = ZSTD_createDCtx();
+  ~ZstdContexts() {
+    ZSTD_freeCCtx(compress);
+    ZSTD_freeDCtx(decompress);
+  }
+};
+
+ZstdContexts& Contexts() {
+  thread_local ZstdContexts contexts;
+  return contexts;
+}
+
+}  // namespace
+
 msg::Frame EncodeFrame(const void* pixels, const FrameShape& shape, FrameCodec codec,
                        int zstd_level) {
   msg::Frame frame;
@@ -19,7 +39,7 @@ msg::Frame EncodeFrame(const void* pixels, const FrameShape& shape, FrameCodec c
   auto& data = frame.data();
   if (codec == FrameCodec::kZstd) {
     data.resize(ZSTD_compressBound(raw));
-    const size_t n = ZSTD_compress(data.data(), data.size(), pixels, raw, zstd_level);
+    const size_t n = ZSTD_compressCCtx(Contexts().compress, data.data(), data.size(), pixels, raw, zstd_level);
     // Compressing into a ZSTD_compressBound buffer cannot fail.
     data.resize(ZSTD_isError(n) ? 0 : n);
   } else {
@@ -38,7 +58,8 @@ Status DecodeFrame(const msg::Frame& frame, std::vector<uint8_t>* out) {
       std::memcpy(out->data(), frame.data().data(), raw);
       return Status::Ok();
     case FrameCodec::kZstd: {
-      const size_t n = ZSTD_decompress(out->data(), raw, frame.data().data(), frame.data().size());
+      const size_t n =
+          ZSTD_decompressDCtx(Contexts().decompress, out->data(), raw, frame.data().data(), frame.data().size());
       if (ZSTD_isError(n)) return Status::DataLoss(std::string("zstd: ") + ZSTD_getErrorName(n));
       if (n != raw) return Status::DataLoss("zstd frame decoded to the wrong size");
       return Status::Ok();

@@ -1,6 +1,6 @@
 #pragma once
 // Encoding camera frames into msg::Frame (raw or zstd) and back.
-// Thread-safe (each call uses its own zstd context). O(bytes).
+// Thread-safe (one reused zstd context per thread). O(bytes).
 
 #include <trackgym/msg/Experience.h>
 
