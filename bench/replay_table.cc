@@ -3,7 +3,7 @@
 // --steps capacity, and stored bytes per step. Sequences overlap by half
 // within an episode, as actors cut them, so frames are shared.
 //
-//   replay_table [--steps 100000] [--sequence 16] [--height 45 --width 128]
+//   replay_table [--steps 100000] [--sequence 16] [--height 45 --width 128] [--raw] [--distinct]
 
 #include <CLI/CLI.hpp>
 
@@ -18,11 +18,14 @@ int main(int argc, char** argv) {
   int64_t steps = 100000;
   int sequence = 16;
   int height = 45, width = 128;
+  bool raw = false, distinct = false;
   CLI::App cli("TrackGym replay table speed and memory");
   cli.add_option("--steps", steps, "table capacity in steps");
   cli.add_option("--sequence", sequence, "steps per sequence");
   cli.add_option("--height", height);
   cli.add_option("--width", width);
+  cli.add_flag("--raw", raw, "send raw frames (the table compresses them), as actors may");
+  cli.add_flag("--distinct", distinct, "one sequence per episode: no shared frames");
   CLI11_PARSE(cli, argc, argv);
 
   using namespace std::chrono_literals;
@@ -39,14 +42,16 @@ int main(int argc, char** argv) {
   shape.num_steps = static_cast<uint32_t>(sequence);
   shape.height = static_cast<uint16_t>(height);
   shape.width = static_cast<uint16_t>(width);
+  shape.zstd = !raw;
   const trackgym::msg::Sequence prototype = trackgym::testing::MakeSequence(1, 0, shape);
   const int64_t count = 2 * steps / sequence;  // fills the table twice over: eviction runs
   const auto start = Clock::now();
   for (int64_t i = 0; i < count; ++i) {
     trackgym::msg::Sequence s = prototype;
-    s.episode_id(static_cast<uint64_t>(i / 10));
-    s.first_step(static_cast<uint32_t>((i % 10) * sequence / 2));
-    (void)table.Insert(s, 1s);
+    const int64_t per_episode = distinct ? 1 : 10;
+    s.episode_id(static_cast<uint64_t>(i / per_episode));
+    s.first_step(static_cast<uint32_t>((i % per_episode) * sequence / 2));
+    (void)table.Insert(std::move(s), 1s);
   }
   const double insert_s = std::chrono::duration<double>(Clock::now() - start).count();
   const auto stats = table.stats();
@@ -57,8 +62,9 @@ int main(int argc, char** argv) {
   for (int i = 0; i < batches; ++i) (void)table.Sample(32, 1s, &batch);
   const double sample_s = std::chrono::duration<double>(Clock::now() - sample_start).count();
 
-  std::printf("table of %lld steps, sequences of %d steps, frames %dx%d depth + RGB (random pixels, zstd)\n",
-              static_cast<long long>(steps), sequence, height, width);
+  std::printf("table of %lld steps, sequences of %d steps, frames %dx%d depth + RGB (random pixels, %s), %s\n",
+              static_cast<long long>(steps), sequence, height, width, raw ? "sent raw" : "sent zstd",
+              distinct ? "no shared frames" : "half-overlapping sequences");
   std::printf("  inserts/s             %10.0f  (%lld sequences, %llu evicted)\n", count / insert_s,
               static_cast<long long>(count), static_cast<unsigned long long>(stats.evicted));
   std::printf("  sampled sequences/s   %10.0f  (%.1f batches of 32 per s)\n", batches * 32 / sample_s,

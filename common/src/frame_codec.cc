@@ -49,6 +49,19 @@ msg::Frame EncodeFrame(const void* pixels, const FrameShape& shape, FrameCodec c
   return frame;
 }
 
+msg::Frame CompressForStorage(msg::Frame&& frame, int zstd_level) {
+  if (static_cast<FrameCodec>(frame.codec()) != FrameCodec::kRaw) return std::move(frame);
+  thread_local std::vector<uint8_t> scratch;
+  const auto& raw = frame.data();
+  scratch.resize(ZSTD_compressBound(raw.size()));
+  const size_t n = ZSTD_compressCCtx(Contexts().compress, scratch.data(), scratch.size(), raw.data(), raw.size(),
+                                     zstd_level);
+  if (ZSTD_isError(n) || n >= raw.size()) return std::move(frame);
+  frame.codec(static_cast<uint8_t>(FrameCodec::kZstd));
+  frame.data().assign(scratch.begin(), scratch.begin() + static_cast<long>(n));
+  return std::move(frame);
+}
+
 Status DecodeFrame(const msg::Frame& frame, std::vector<uint8_t>* out) {
   const size_t raw = frame.raw_size();
   out->resize(raw);

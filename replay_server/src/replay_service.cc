@@ -96,7 +96,8 @@ void ReplayService::IngestLoop() {
     }
     // Waits here while the rate limiter holds inserts back (back-pressure).
     while (!stop_.stopped()) {
-      const Status s = table_->Insert(sequence, 100ms);
+      // An insert that times out leaves `sequence` untouched for the retry.
+      const Status s = table_->Insert(std::move(sequence), 100ms);
       if (s.ok()) break;
       if (s.code() != StatusCode::kTimeout) return;  // closed
     }

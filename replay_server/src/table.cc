@@ -95,7 +95,7 @@ Table::Table(const TableConfig& config)
   config_.Validate();
 }
 
-std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, const std::vector<msg::Frame>& frames,
+std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, std::vector<msg::Frame>&& frames,
                                                uint8_t stream, uint64_t* new_bytes) {
   std::vector<FrameKey> keys;
   const int64_t first = static_cast<int64_t>(s.first_step()) - static_cast<int64_t>(s.history_frames());
@@ -103,13 +103,7 @@ std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, const st
     const FrameKey key{s.actor_id(), s.episode_id(), first + static_cast<int64_t>(p), stream};
     auto [it, fresh] = frames_.try_emplace(key);
     if (fresh) {
-      const msg::Frame& f = frames[p];
-      if (static_cast<FrameCodec>(f.codec()) == FrameCodec::kRaw) {
-        const FrameShape shape{f.height(), f.width(), f.channels(), static_cast<FrameDtype>(f.dtype())};
-        it->second.frame = EncodeFrame(f.data().data(), shape, FrameCodec::kZstd);
-      } else {
-        it->second.frame = f;
-      }
+      it->second.frame = CompressForStorage(std::move(frames[p]));
       *new_bytes += it->second.frame.data().size() + 32;
     }
     ++it->second.refs;
@@ -118,14 +112,14 @@ std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, const st
   return keys;
 }
 
-uint64_t Table::InsertLocked(const msg::Sequence& sequence, double priority, uint64_t key) {
+uint64_t Table::InsertLocked(msg::Sequence&& sequence, double priority, uint64_t key) {
   Item item;
-  item.meta = sequence;
+  uint64_t frame_bytes = 0;
+  item.depth = StoreFrames(sequence, std::move(sequence.depth_frames()), 0, &frame_bytes);
+  item.rgb = StoreFrames(sequence, std::move(sequence.rgb_frames()), 1, &frame_bytes);
+  item.meta = std::move(sequence);
   item.meta.depth_frames().clear();
   item.meta.rgb_frames().clear();
-  uint64_t frame_bytes = 0;
-  item.depth = StoreFrames(sequence, sequence.depth_frames(), 0, &frame_bytes);
-  item.rgb = StoreFrames(sequence, sequence.rgb_frames(), 1, &frame_bytes);
   item.priority = std::max(priority, kMinPriority);
   item.bytes = MetaBytes(item.meta);
   stats_.bytes += item.bytes + frame_bytes;
@@ -168,12 +162,12 @@ void Table::EvictLocked() {
   }
 }
 
-Status Table::Insert(const msg::Sequence& sequence, std::chrono::nanoseconds timeout, uint64_t* key) {
+Status Table::Insert(msg::Sequence&& sequence, std::chrono::nanoseconds timeout, uint64_t* key) {
   std::unique_lock<std::mutex> lock(mu_);
   if (closed_) return Status::Unavailable("replay table closed");
   if (Status s = limiter_.AwaitCanInsert(lock, timeout); !s.ok()) return s;
   const double priority = sequence.initial_priority() > 0 ? sequence.initial_priority() : max_priority_;
-  const uint64_t k = InsertLocked(sequence, priority, next_key_);
+  const uint64_t k = InsertLocked(std::move(sequence), priority, next_key_);
   if (key) *key = k;
   ++stats_.inserts;
   limiter_.Inserted();
@@ -226,9 +220,10 @@ void Table::UpdatePriorities(const std::vector<uint64_t>& keys, const std::vecto
   }
 }
 
-void Table::Preload(const msg::Sequence& sequence) {
+void Table::Preload(msg::Sequence&& sequence) {
   std::lock_guard<std::mutex> lock(mu_);
-  InsertLocked(sequence, sequence.initial_priority() > 0 ? sequence.initial_priority() : max_priority_, next_key_);
+  const double priority = sequence.initial_priority() > 0 ? sequence.initial_priority() : max_priority_;
+  InsertLocked(std::move(sequence), priority, next_key_);
   ++stats_.inserts;
   EvictLocked();
 }
@@ -344,7 +339,7 @@ Status Table::Restore(const std::string& dir) {
   for (auto it = items_.begin(); it != items_.end(); it = items_.begin()) DeleteLocked(it->first);
   while (remover_.PopOldest()) {
   }
-  for (const auto& [key, priority, s] : entries) InsertLocked(s, priority, key);
+  for (auto& [key, priority, s] : entries) InsertLocked(std::move(s), priority, key);
   next_key_ = next_key;
   max_priority_ = max_priority;
   stats_.sampled_items = sampled;

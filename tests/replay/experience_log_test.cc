@@ -105,7 +105,7 @@ TEST_F(ExperienceLogTest, PreloadFillsATableThatBothSidesCanUse) {
   Table table(config);
   LogReadReport report;
   ASSERT_TRUE(ReadExperienceLog(Dir(), [&](msg::Sequence&& s) {
-    table.Preload(s);
+    table.Preload(std::move(s));
     return true;
   }, &report).ok());
   table.BalanceRateLimiter();

@@ -27,6 +27,10 @@ struct FrameShape {
 msg::Frame EncodeFrame(const void* pixels, const FrameShape& shape, FrameCodec codec,
                        int zstd_level = 1);
 
+// For storage: a raw frame zstd-compressed when that makes it smaller, else
+// kept raw (random-looking pixels do not compress); other frames unchanged.
+msg::Frame CompressForStorage(msg::Frame&& frame, int zstd_level = 1);
+
 // Decodes into `out` (resized to raw_size). kDataLoss if the data does not
 // decode to exactly raw_size bytes; kInvalidArgument for an unknown codec.
 Status DecodeFrame(const msg::Frame& frame, std::vector<uint8_t>* out);

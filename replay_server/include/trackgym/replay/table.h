@@ -65,14 +65,20 @@ class Table {
 
   // Stores `sequence` (validated by the caller) with priority
   // initial_priority (or the largest priority seen when it is 0).
-  Status Insert(const msg::Sequence& sequence, std::chrono::nanoseconds timeout, uint64_t* key = nullptr);
+  // Frames are moved out of `sequence` once the insert proceeds; when it
+  // fails (timeout, closed) `sequence` is left untouched. Raw frames are
+  // zstd-compressed when that makes them smaller.
+  Status Insert(msg::Sequence&& sequence, std::chrono::nanoseconds timeout, uint64_t* key = nullptr);
+  Status Insert(const msg::Sequence& sequence, std::chrono::nanoseconds timeout, uint64_t* key = nullptr) {
+    return Insert(msg::Sequence(sequence), timeout, key);
+  }
   Status Sample(size_t batch_size, std::chrono::nanoseconds timeout, SampledBatch* out);
   // Keys no longer in the table are skipped and counted.
   void UpdatePriorities(const std::vector<uint64_t>& keys, const std::vector<double>& priorities);
   // Offline warm start (from an experience log): inserts without waiting on
   // the rate limiter; BalanceRateLimiter() afterwards centres it so that
   // both actors and learner may proceed.
-  void Preload(const msg::Sequence& sequence);
+  void Preload(msg::Sequence&& sequence);
   void BalanceRateLimiter();
   void Close();
 
@@ -106,12 +112,12 @@ class Table {
     uint64_t bytes = 0;
   };
 
-  uint64_t InsertLocked(const msg::Sequence& sequence, double priority, uint64_t key);
+  uint64_t InsertLocked(msg::Sequence&& sequence, double priority, uint64_t key);
   void EvictLocked();
   void DeleteLocked(uint64_t key);
   msg::Sequence AssembleLocked(const Item& item) const;
-  std::vector<FrameKey> StoreFrames(const msg::Sequence& s, const std::vector<msg::Frame>& frames,
-                                    uint8_t stream, uint64_t* new_bytes);
+  std::vector<FrameKey> StoreFrames(const msg::Sequence& s, std::vector<msg::Frame>&& frames, uint8_t stream,
+                                    uint64_t* new_bytes);
 
   TableConfig config_;
   mutable std::mutex mu_;
