@@ -4,7 +4,7 @@
 // transport with validation — and (b) a trackgym-replay process (validation
 // + table insert). Prints both rates and their ratio.
 //
-//   replay_ingest [--writers 2] [--messages 3000]
+//   replay_ingest [--writers 2] [--messages 3000] [--table-steps 100000]
 
 #include <CLI/CLI.hpp>
 #include <signal.h>
@@ -44,11 +44,11 @@ double RawRate(int writers, int messages) {
   return rate;
 }
 
-double ReplayRate(int writers, int messages) {
+double ReplayRate(int writers, int messages, int64_t table_steps) {
   const int domain = 202;
   ChildProcess replay({REPLAY_SERVER_PATH, "--set", "transport.domain_id=" + std::to_string(domain), "--set",
                        "replay.table.error_buffer=1e12", "--set", "replay.status_period_s=0.05", "--set",
-                       "logging.level=warn"});
+                       "replay.table.max_steps=" + std::to_string(table_steps), "--set", "logging.level=warn"});
   trackgym::TransportConfig transport;
   transport.domain_id = domain;
   auto participant = std::make_shared<trackgym::DdsParticipant>(transport, "replay_ingest");
@@ -85,15 +85,17 @@ double ReplayRate(int writers, int messages) {
 
 int main(int argc, char** argv) {
   int writers = 2, messages = 3000;
+  int64_t table_steps = 100000;
   CLI::App cli("trackgym-replay ingest over DDS vs raw Fast DDS");
   cli.add_option("--writers", writers)->check(CLI::Range(1, 8));
   cli.add_option("--messages", messages, "per writer")->check(CLI::PositiveNumber);
+  cli.add_option("--table-steps", table_steps, "replay capacity; small = the table is full and evicting");
   CLI11_PARSE(cli, argc, argv);
   trackgym::LoggingConfig logging;
   logging.level = "warn";
   trackgym::InitLogging(logging, "replay_ingest");
   const double raw = RawRate(writers, messages);
-  const double replay = ReplayRate(writers, messages);
+  const double replay = ReplayRate(writers, messages, table_steps);
   std::printf("%d writers x %d messages of ~60 KB (58.6 KB of frames)\n", writers, messages);
   std::printf("  raw Fast DDS reader   %8.0f messages/s\n", raw);
   std::printf("  trackgym-replay       %8.0f messages/s (validated, zstd, inserted)\n", replay);
