@@ -36,6 +36,7 @@ add_subdirectory(actor)
 add_subdirectory(learner)
 add_subdirectory(replay_server)
 add_subdirectory(configs)
+add_subdirectory(launcher)
 
 # Benchmarks reuse the tests' message generators, so they need the tests.
 if(TRACKGYM_BUILD_TESTS)

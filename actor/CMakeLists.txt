@@ -20,9 +20,35 @@ target_include_directories(trackgym_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(trackgym_sim PUBLIC trackgym_common Eigen3::Eigen PkgConfig::ODE PkgConfig::OSMESA)
 trackgym_strict_warnings(trackgym_sim)
 
+# The actor's config alone, without LibTorch.
+add_library(trackgym_actor_config STATIC src/actor_config.cc)
+target_include_directories(trackgym_actor_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(trackgym_actor_config PUBLIC trackgym_common)
+trackgym_strict_warnings(trackgym_actor_config)
+
+# What an actor process adds to the simulator: observation encoding, frame
+# stacks for acting, exploration schedules, cutting episodes into sequences.
+add_library(trackgym_actor STATIC
+  src/epsilon_schedule.cc
+  src/frame_history.cc
+  src/observation_encoder.cc
+  src/sequence_builder.cc)
+target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_actor_config trackgym_learning)
+trackgym_strict_warnings(trackgym_actor)
+
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(trackgym_sim_video STATIC src/episode_recorder.cc)
+target_include_directories(trackgym_sim_video PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(trackgym_sim_video PUBLIC trackgym_sim ${OpenCV_LIBS} fmt::fmt)
+trackgym_strict_warnings(trackgym_sim_video)
+
 add_executable(trackgym-sim tools/trackgym_sim_main.cc)
-target_link_libraries(trackgym-sim PRIVATE trackgym_sim trackgym_config CLI11::CLI11 ${OpenCV_LIBS})
-target_include_directories(trackgym-sim PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(trackgym-sim PRIVATE trackgym_sim_video trackgym_config CLI11::CLI11)
 trackgym_strict_warnings(trackgym-sim)
 install(TARGETS trackgym-sim RUNTIME DESTINATION bin)
+
+add_executable(trackgym-actor tools/trackgym_actor_main.cc)
+target_link_libraries(trackgym-actor PRIVATE trackgym_actor trackgym_config CLI11::CLI11)
+trackgym_strict_warnings(trackgym-actor)
+install(TARGETS trackgym-actor RUNTIME DESTINATION bin)

@@ -1,6 +1,7 @@
 # Shared code: status, config, logging, DDS transport, process skeleton.
 add_library(trackgym_common STATIC
   src/application.cc
+  src/checkpoint_directory.cc
   src/checksum.cc
   src/config_error.cc
   src/config_loader.cc
@@ -9,6 +10,7 @@ add_library(trackgym_common STATIC
   src/host_port.cc
   src/logging_config.cc
   src/message_validation.cc
+  src/process_status.cc
   src/status.cc
   src/transport_config.cc
   src/wire_enums.cc

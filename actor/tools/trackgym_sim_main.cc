@@ -9,16 +9,14 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include <filesystem>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <optional>
 #include <random>
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/sim/drone_env.h"
+#include "trackgym/sim/episode_recorder.h"
 #include "trackgym/sim/scripted_pursuit.h"
 
 namespace trackgym::sim {
@@ -35,28 +33,6 @@ struct Options {
   bool frames = false;
   int scale = 4;
 };
-
-// RGB on the left, depth (near = bright) on the right, upscaled, with text.
-cv::Mat Compose(const Observation& obs, double max_depth, int scale, const std::string& text) {
-  const int w = obs.camera.width, h = obs.camera.height;
-  cv::Mat rgb(h, w, CV_8UC3, const_cast<uint8_t*>(obs.camera.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::Mat depth(h, w, CV_32F, const_cast<float*>(obs.camera.depth.data()));
-  cv::Mat depth8;
-  depth.convertTo(depth8, CV_8U, -255.0 / max_depth, 255.0);
-  cv::Mat depth_color;
-  cv::applyColorMap(depth8, depth_color, cv::COLORMAP_INFERNO);
-  cv::Mat both;
-  cv::hconcat(bgr, depth_color, both);
-  cv::Mat big;
-  cv::resize(both, big, cv::Size(), scale, scale, cv::INTER_NEAREST);
-  cv::Mat canvas(big.rows + 28, big.cols, CV_8UC3, cv::Scalar(20, 20, 20));
-  big.copyTo(canvas(cv::Rect(0, 0, big.cols, big.rows)));
-  cv::putText(canvas, text, cv::Point(6, big.rows + 19), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-              cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
-  return canvas;
-}
 
 class SimApp : public Application {
  public:
@@ -102,35 +78,19 @@ class SimApp : public Application {
   EpisodeSummary RunEpisode(uint64_t seed, int index) {
     EpisodeSummary summary;
     Observation obs = env_.Reset(seed);
-    const bool record = !options_.out_dir.empty() && (options_.video || options_.frames);
-    const std::string dir = options_.out_dir + "/episode_" + std::to_string(index);
-    cv::VideoWriter video;
-    if (record) std::filesystem::create_directories(dir);
-    auto emit = [&](const Observation& o, const std::string& text, int step) {
-      if (!record) return;
-      const cv::Mat image = Compose(o, config_.env.camera.max_depth, options_.scale, text);
-      if (options_.frames) cv::imwrite(dir + "/frame_" + std::to_string(1000 + step).substr(1) + ".png", image);
-      if (options_.video) {
-        if (!video.isOpened()) {
-          video.open(dir + "/episode.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                     1.0 / config_.env.actions.control_period_s, image.size());
-        }
-        video.write(image);
-      }
-    };
-    StepInfo start = env_.Measure();
-    emit(obs, fmt::format("step 0  d {:.1f} m  h {:.0f} deg  z {:.1f} m", start.distance,
-                          start.heading_deg, start.altitude_gap), 0);
+    std::optional<EpisodeRecorder> recorder;
+    if (!options_.out_dir.empty() && (options_.video || options_.frames)) {
+      recorder.emplace(options_.out_dir + "/episode_" + std::to_string(index), config_.env.camera.max_depth,
+                       1.0 / config_.env.actions.control_period_s, options_.scale, options_.video, options_.frames);
+      recorder->Add(obs, EpisodeRecorder::StartCaption(env_.Measure()), 0);
+    }
     while (!stop_.stopped()) {
       const int action = ChooseAction();
       summary.result = env_.Step(action);
-      const StepInfo& i = summary.result.info;
-      emit(summary.result.observation,
-           fmt::format("step {}  {}  d {:.1f} m  h {:.0f} deg  r {:.2f}  R {:.1f}{}", i.step,
-                       ActionName(action), i.distance, i.heading_deg, summary.result.reward,
-                       i.episode_return,
-                       i.termination == Termination::kNone ? "" : std::string("  ") + TerminationName(i.termination)),
-           i.step);
+      if (recorder) {
+        recorder->Add(summary.result.observation, EpisodeRecorder::StepCaption(summary.result, action),
+                      summary.result.info.step);
+      }
       if (summary.result.terminated || summary.result.truncated) break;
     }
     return summary;

@@ -172,4 +172,11 @@ std::string ValidateProcessStatus(const msg::ProcessStatus& s) {
   return "";
 }
 
+std::string ValidateCurriculum(const msg::Curriculum& c) {
+  if (c.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (c.level() > 1000) return "curriculum level out of range";
+  if (!(c.success_rate() >= 0.0 && c.success_rate() <= 1.0)) return "success rate outside [0, 1]";
+  return "";
+}
+
 }  // namespace trackgym

@@ -12,6 +12,11 @@ void TrackGymConfig::Validate() const {
   ValidateSection("model", model);
   ValidateSection("learner", learner);
   ValidateSection("replay", replay);
+  ValidateSection("actor", actor);
+  ValidateSection("training", training);
+  ConfigCheck(learner.burn_in < actor.sequence_length, "learner.burn_in", std::to_string(learner.burn_in),
+              "must be below actor.sequence_length (" + std::to_string(actor.sequence_length) +
+                  "), or no step is learned");
   ConfigCheck(model.height == env.camera.height, "model.height", std::to_string(model.height),
               "must equal env.camera.height (" + std::to_string(env.camera.height) + ")");
   ConfigCheck(model.width == env.camera.width, "model.width", std::to_string(model.width),

@@ -26,6 +26,9 @@ void ModelConfig::Validate() const {
   ConfigCheck(frame_stack >= 1 && frame_stack <= 16, "frame_stack", std::to_string(frame_stack),
               "must be in [1, 16]");
   ConfigCheck(vector_dim >= 1, "vector_dim", std::to_string(vector_dim), "must be >= 1");
+  ConfigCheck(vector_scale.empty() || vector_scale.size() == static_cast<size_t>(vector_dim), "vector_scale",
+              std::to_string(vector_scale.size()) + " entries", "needs vector_dim entries (or none)");
+  for (double s : vector_scale) ConfigCheck(s > 0, "vector_scale", Str(s), "entries must be > 0");
   ConfigCheck(!conv_channels.empty(), "conv_channels", "[]", "needs at least one conv layer");
   ConfigCheck(conv_kernels.size() == conv_channels.size(), "conv_kernels",
               std::to_string(conv_kernels.size()) + " entries", "needs one entry per conv_channels entry");

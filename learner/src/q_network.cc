@@ -17,6 +17,9 @@ QNetworkImpl::QNetworkImpl(const ModelConfig& config) : config_(config) {
     features += branch_features;
   }
   if (config_.use_vector) features += config_.vector_dim;
+  if (!config_.vector_scale.empty()) {
+    vector_scale_ = torch::tensor(std::vector<float>(config_.vector_scale.begin(), config_.vector_scale.end()));
+  }
   fc_ = register_module("fc", torch::nn::Linear(features, config_.fc_size));
   int64_t head_in = config_.fc_size;
   if (config_.lstm_size > 0) {
@@ -59,7 +62,10 @@ std::pair<torch::Tensor, RecurrentState> QNetworkImpl::forward(const NetworkInpu
   const int64_t steps = input.depth.size(1) - config_.frame_stack + 1;
   std::vector<torch::Tensor> features{depth_branch_->forward(Stack(input.depth.unsqueeze(2), steps))};
   if (config_.use_rgb) features.push_back(rgb_branch_->forward(Stack(input.rgb, steps)));
-  if (config_.use_vector) features.push_back(input.vector.reshape({b * steps, config_.vector_dim}));
+  if (config_.use_vector) {
+    torch::Tensor v = input.vector.reshape({b * steps, config_.vector_dim});
+    features.push_back(vector_scale_.defined() ? v / vector_scale_ : v);
+  }
   torch::Tensor x = torch::relu(fc_->forward(torch::cat(features, 1))).view({b, steps, config_.fc_size});
 
   RecurrentState final_state;

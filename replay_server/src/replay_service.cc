@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/message_validation.h"
+#include "trackgym/common/process_status.h"
 
 namespace trackgym::replay {
 
@@ -26,27 +28,11 @@ void ReplayConfig::Validate() const {
 }
 
 namespace {
-
-// checkpoint-N directories of `dir` with a DONE marker, oldest first.
-std::vector<std::pair<uint64_t, fs::path>> Checkpoints(const std::string& dir) {
-  std::vector<std::pair<uint64_t, fs::path>> found;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("checkpoint-", 0) != 0 || name.find(".tmp") != std::string::npos) continue;
-    if (!fs::is_regular_file(entry.path() / "DONE")) continue;
-    found.emplace_back(std::stoull(name.substr(11)), entry.path());
-  }
-  std::sort(found.begin(), found.end());
-  return found;
-}
-
+// Table::Checkpoint() writes this file last.
+constexpr char kCheckpointMarker[] = "DONE";
 }  // namespace
 
-std::string LatestCheckpoint(const std::string& dir) {
-  const auto found = Checkpoints(dir);
-  return found.empty() ? "" : found.back().second.string();
-}
+std::string LatestCheckpoint(const std::string& dir) { return NewestCheckpoint(dir, kCheckpointMarker); }
 
 ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table,
                              const ReplayConfig& config)
@@ -64,7 +50,7 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
     log_ = std::make_unique<ExperienceLogWriter>(config_.log_dir, uint64_t(config_.log_segment_mb) << 20);
   }
   if (!config_.checkpoint_dir.empty()) {
-    const auto found = Checkpoints(config_.checkpoint_dir);
+    const auto found = CompleteCheckpoints(config_.checkpoint_dir, kCheckpointMarker);
     if (!found.empty()) checkpoints_written_ = found.back().first;
   }
 }
@@ -163,21 +149,8 @@ void ReplayService::StatusLoop() {
 
 void ReplayService::PublishStatus(double uptime_s) {
   const TableStats t = table_->stats();
-  msg::ProcessStatus status;
-  status.schema_version(msg::WIRE_SCHEMA_VERSION);
-  status.role("replay");
-  status.instance("replay-" + std::to_string(::getpid()));
-  char host[256] = {};
-  gethostname(host, sizeof(host) - 1);
-  status.host(host);
-  status.pid(static_cast<uint32_t>(::getpid()));
-  status.uptime_s(uptime_s);
-  auto add = [&](const std::string& name, double value) {
-    msg::Counter c;
-    c.name(name);
-    c.value(value);
-    status.counters().push_back(c);
-  };
+  Counters counters;
+  auto add = [&](const std::string& name, double value) { counters.emplace_back(name, value); };
   add("items", static_cast<double>(t.items));
   add("steps", static_cast<double>(t.steps));
   add("bytes", static_cast<double>(t.bytes));
@@ -195,7 +168,8 @@ void ReplayService::PublishStatus(double uptime_s) {
   for (const auto& [reason, count] : rejected.rejected_by_reason) add("rejected: " + reason, static_cast<double>(count));
   add("rejected_requests", static_cast<double>(requests_.counters().rejected));
   add("rejected_priority_updates", static_cast<double>(priorities_.counters().rejected));
-  (void)status_.Write(status, 1000ms);
+  (void)status_.Write(MakeProcessStatus("replay", "replay-" + std::to_string(::getpid()), uptime_s, counters),
+                      1000ms);
 }
 
 Status ReplayService::CheckpointNow() {
@@ -206,11 +180,7 @@ Status ReplayService::CheckpointNow() {
   const std::string path = config_.checkpoint_dir + "/checkpoint-" + std::to_string(checkpoints_written_ + 1);
   if (Status s = table_->Checkpoint(path); !s.ok()) return s;
   ++checkpoints_written_;
-  auto found = Checkpoints(config_.checkpoint_dir);
-  while (found.size() > static_cast<size_t>(config_.keep_checkpoints)) {
-    fs::remove_all(found.front().second, ec);
-    found.erase(found.begin());
-  }
+  PruneCheckpoints(config_.checkpoint_dir, kCheckpointMarker, static_cast<size_t>(config_.keep_checkpoints));
   spdlog::info("replay checkpoint {} ({} items)", path, table_->stats().items);
   return Status::Ok();
 }

@@ -66,6 +66,13 @@ struct Kind<msg::ProcessStatus> {
   static std::string Validate(const msg::ProcessStatus& m) { return ValidateProcessStatus(m); }
 };
 
+template <>
+struct Kind<msg::Curriculum> {
+  static constexpr TopicSpec topic = topics::kCurriculum;
+  static msg::Curriculum Make(const PeerOptions& o, uint64_t i) { return MakeCurriculum(o.seed, i); }
+  static std::string Validate(const msg::Curriculum& m) { return ValidateCurriculum(m); }
+};
+
 // Calls f(Message{}) for the type named `kind`; false if unknown.
 template <typename F>
 bool DispatchKind(const std::string& kind, F&& f) {
@@ -76,6 +83,7 @@ bool DispatchKind(const std::string& kind, F&& f) {
   if (kind == "priority_update") return f(msg::PriorityUpdate{}), true;
   if (kind == "episode_result") return f(msg::EpisodeResult{}), true;
   if (kind == "status") return f(msg::ProcessStatus{}), true;
+  if (kind == "curriculum") return f(msg::Curriculum{}), true;
   return false;
 }
 

@@ -88,7 +88,8 @@ INSTANTIATE_TEST_SUITE_P(AllKinds, MessageTypesTest,
                              KindCase{"sample_batch", 5, domains::kMessageTypesBase + 3},
                              KindCase{"priority_update", 20, domains::kMessageTypesBase + 4},
                              KindCase{"episode_result", 20, domains::kMessageTypesBase + 5},
-                             KindCase{"status", 1, domains::kMessageTypesBase + 6}),
+                             KindCase{"status", 1, domains::kMessageTypesBase + 6},
+                             KindCase{"curriculum", 1, domains::kMessageTypesBase + 7}),
                          [](const auto& info) { return info.param.kind; });
 
 // --- a late reader gets the latest 15 MB weights, complete ---

@@ -87,6 +87,7 @@ msg::Weights MakeWeights(uint64_t seed, uint64_t version, size_t num_floats) {
   w.schema_version(msg::WIRE_SCHEMA_VERSION);
   w.version(version);
   w.learner_step(version * 100);
+  w.publish_time_ns(rng.Next());
   w.architecture("test-net/" + std::to_string(num_floats));
   w.dtype(0);
   w.num_elements(num_floats);
@@ -165,6 +166,16 @@ msg::ProcessStatus MakeProcessStatus(uint64_t seed, uint64_t index) {
     s.counters().push_back(c);
   }
   return s;
+}
+
+msg::Curriculum MakeCurriculum(uint64_t seed, uint64_t index) {
+  SplitMix64 rng(seed, index);
+  msg::Curriculum c;
+  c.schema_version(msg::WIRE_SCHEMA_VERSION);
+  c.level(static_cast<uint32_t>(index % 7));
+  c.success_rate(rng.Uniform(0, 1));
+  c.episodes(rng.Next() % 100000);
+  return c;
 }
 
 }  // namespace trackgym::testing

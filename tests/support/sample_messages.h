@@ -32,6 +32,7 @@ msg::SampleBatch MakeSampleBatch(uint64_t seed, uint64_t index, uint32_t batch_s
 msg::PriorityUpdate MakePriorityUpdate(uint64_t seed, uint64_t index, uint32_t count = 32);
 msg::EpisodeResult MakeEpisodeResult(uint64_t seed, uint64_t index);
 msg::ProcessStatus MakeProcessStatus(uint64_t seed, uint64_t index);
+msg::Curriculum MakeCurriculum(uint64_t seed, uint64_t index);
 
 // Serialized CDR bytes of a message (what goes on the wire).
 template <typename Message>

@@ -3,7 +3,7 @@
 // each other's traffic (Fast DDS allows 0..232). Keep them unique.
 
 namespace trackgym::testing::domains {
-inline constexpr int kMessageTypesBase = 150;  // 150..156, one per message kind
+inline constexpr int kMessageTypesBase = 150;  // 150..157, one per message kind
 inline constexpr int kLateJoinerWeights = 160;
 inline constexpr int kExperienceStream = 161;
 inline constexpr int kMalformed = 162;
@@ -13,4 +13,6 @@ inline constexpr int kSignalStop = 165;
 inline constexpr int kReplayService = 166;
 inline constexpr int kReplayKill = 167;
 inline constexpr int kPlay = 168;
+inline constexpr int kCluster = 170;
+inline constexpr int kNetns = 171;
 }  // namespace trackgym::testing::domains

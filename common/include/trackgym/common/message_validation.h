@@ -42,5 +42,6 @@ std::string ValidatePriorityUpdate(const msg::PriorityUpdate& update,
                                    const BatchLimits& limits = {});
 std::string ValidateEpisodeResult(const msg::EpisodeResult& result);
 std::string ValidateProcessStatus(const msg::ProcessStatus& status);
+std::string ValidateCurriculum(const msg::Curriculum& curriculum);
 
 }  // namespace trackgym

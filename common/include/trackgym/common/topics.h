@@ -31,6 +31,8 @@ struct MessageTraits<msg::PriorityUpdate> { using PubSubType = msg::PriorityUpda
 template <>
 struct MessageTraits<msg::EpisodeResult> { using PubSubType = msg::EpisodeResultPubSubType; };
 template <>
+struct MessageTraits<msg::Curriculum> { using PubSubType = msg::CurriculumPubSubType; };
+template <>
 struct MessageTraits<msg::ProcessStatus> { using PubSubType = msg::ProcessStatusPubSubType; };
 
 namespace topics {
@@ -41,6 +43,8 @@ inline constexpr TopicSpec kEpisodeResults{"trackgym/episode_results", "stream_w
 // Latest value for late joiners: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1.
 inline constexpr TopicSpec kWeights{"trackgym/weights", "latest_value_writer",
                                     "latest_value_reader"};
+inline constexpr TopicSpec kCurriculum{"trackgym/curriculum", "latest_value_writer",
+                                       "latest_value_reader"};
 // Request / reply between learner and replay server: RELIABLE, VOLATILE, KEEP_ALL.
 inline constexpr TopicSpec kSampleRequests{"trackgym/sample_requests", "request_reply_writer",
                                            "request_reply_reader"};

@@ -2,9 +2,11 @@
 // TrackGymConfig: the whole configuration of a TrackGym run, one YAML file
 // (configs/*.yaml). Each process reads the sections it needs.
 
+#include "trackgym/actor/actor_config.h"
 #include "trackgym/common/logging_config.h"
 #include "trackgym/common/transport_config.h"
 #include "trackgym/learner/learner_config.h"
+#include "trackgym/learner/training_config.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/sim/env_config.h"
 
@@ -17,6 +19,8 @@ struct TrackGymConfig {
   learner::ModelConfig model;
   learner::LearningConfig learner;
   replay::ReplayConfig replay;
+  actor::ActorConfig actor;
+  learner::TrainingConfig training;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -26,6 +30,8 @@ struct TrackGymConfig {
     a->Visit("model", &model);
     a->Visit("learner", &learner);
     a->Visit("replay", &replay);
+    a->Visit("actor", &actor);
+    a->Visit("training", &training);
   }
   // Each section's Validate(), then that the network fits the environment.
   void Validate() const;

@@ -18,6 +18,11 @@ struct ModelConfig {
   bool use_rgb = true;    // false: depth branch only (the DQN_CNN baseline)
   bool use_vector = true; // velocity, distance to target, geofence distances
   int vector_dim = 10;
+  // The vector input is divided by these before the network sees it, so that
+  // speeds (m/s) and distances (up to hundreds of m) arrive at similar scales:
+  // velocity ×3, distance to target, geofence x−min, max−x, y−min, max−y,
+  // altitude, ceiling − altitude. Empty: no scaling.
+  std::vector<double> vector_scale{2, 2, 2, 20, 100, 100, 100, 100, 10, 100};
   // One entry per conv layer of each branch (Nature DQN by default).
   std::vector<int> conv_channels{32, 64, 64};
   std::vector<int> conv_kernels{8, 4, 3};
@@ -34,6 +39,7 @@ struct ModelConfig {
     a->Visit("use_rgb", &use_rgb);
     a->Visit("use_vector", &use_vector);
     a->Visit("vector_dim", &vector_dim);
+    a->Visit("vector_scale", &vector_scale);
     a->Visit("conv_channels", &conv_channels);
     a->Visit("conv_kernels", &conv_kernels);
     a->Visit("conv_strides", &conv_strides);

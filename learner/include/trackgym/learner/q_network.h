@@ -5,7 +5,7 @@
 // Inputs, for B sequences of S observations with K = frame_stack:
 //   depth  [B, S + K − 1, H, W]     float in [0, 1] (metres / max depth)
 //   rgb    [B, S + K − 1, 3, H, W]  float in [0, 1]; undefined without use_rgb
-//   vector [B, S, V]                undefined without use_vector
+//   vector [B, S, V]                as measured; divided by config.vector_scale inside
 // Observation s stacks frames s .. s + K − 1 of each stream (the K − 1 frames
 // before the first observation are the history), so overlapping stacks are
 // never stored twice. Output: Q-values [B, S, A] and the LSTM state after
@@ -45,6 +45,7 @@ class QNetworkImpl : public torch::nn::Module {
   torch::Tensor Stack(const torch::Tensor& frames, int64_t steps) const;
 
   ModelConfig config_;
+  torch::Tensor vector_scale_;  // [V]; a constant of the config, not a parameter
   torch::nn::Sequential depth_branch_{nullptr};
   torch::nn::Sequential rgb_branch_{nullptr};
   torch::nn::Linear fc_{nullptr};

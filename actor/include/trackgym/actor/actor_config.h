@@ -1,0 +1,46 @@
+#pragma once
+// ActorConfig: how an actor process turns its episodes into experience (the
+// `actor` section of a run's YAML file). No LibTorch here.
+
+#include <cstdint>
+#include <string>
+
+namespace trackgym::actor {
+
+struct ActorConfig {
+  // Fixed-length sequences of T steps, a new one every `sequence_period`
+  // steps (overlap T − period), plus one ending at each episode's end.
+  int sequence_length = 12;
+  int sequence_period = 6;
+  // Exploration: "apex" gives actor i of N ε_i = base^(1 + alpha·i/(N−1))
+  // (Ape-X); "linear" anneals every actor from epsilon_start to epsilon_end
+  // over epsilon_decay_steps of its own env steps; "fixed" uses epsilon_start.
+  std::string epsilon_schedule = "apex";
+  double apex_base = 0.4;
+  double apex_alpha = 7.0;
+  double epsilon_start = 1.0;
+  double epsilon_end = 0.05;
+  int64_t epsilon_decay_steps = 50000;
+  double wait_for_weights_s = 120;  // before the first episode; then act on what arrived
+  double status_period_s = 1.0;
+  uint64_t seed = 1;                // actor i seeds its episodes from seed and i
+  int zstd_level = 1;               // experience frames on the wire
+
+  template <typename A> void Serialize(A* a) {
+    a->Visit("sequence_length", &sequence_length);
+    a->Visit("sequence_period", &sequence_period);
+    a->Visit("epsilon_schedule", &epsilon_schedule);
+    a->Visit("apex_base", &apex_base);
+    a->Visit("apex_alpha", &apex_alpha);
+    a->Visit("epsilon_start", &epsilon_start);
+    a->Visit("epsilon_end", &epsilon_end);
+    a->Visit("epsilon_decay_steps", &epsilon_decay_steps);
+    a->Visit("wait_for_weights_s", &wait_for_weights_s);
+    a->Visit("status_period_s", &status_period_s);
+    a->Visit("seed", &seed);
+    a->Visit("zstd_level", &zstd_level);
+  }
+  void Validate() const;
+};
+
+}  // namespace trackgym::actor

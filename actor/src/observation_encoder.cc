@@ -1,0 +1,35 @@
+#include "trackgym/actor/observation_encoder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trackgym/common/frame_codec.h"
+
+namespace trackgym::actor {
+
+ObservationEncoder::ObservationEncoder(double max_depth, bool use_rgb, int zstd_level)
+    : max_depth_(max_depth), use_rgb_(use_rgb), zstd_level_(zstd_level) {}
+
+EncodedObservation ObservationEncoder::Encode(const sim::Observation& observation) const {
+  const sim::RgbdFrame& camera = observation.camera;
+  EncodedObservation out;
+  out.height = camera.height;
+  out.width = camera.width;
+  out.depth.resize(camera.depth.size());
+  const double scale = 65535.0 / max_depth_;
+  for (size_t i = 0; i < camera.depth.size(); ++i) {
+    const double q = std::round(std::clamp(static_cast<double>(camera.depth[i]), 0.0, max_depth_) * scale);
+    out.depth[i] = static_cast<uint16_t>(q);
+  }
+  const auto h = static_cast<uint16_t>(camera.height);
+  const auto w = static_cast<uint16_t>(camera.width);
+  out.depth_frame = EncodeFrame(out.depth.data(), {h, w, 1, FrameDtype::kUint16}, FrameCodec::kZstd, zstd_level_);
+  if (use_rgb_) {
+    out.rgb = camera.rgb;
+    out.rgb_frame = EncodeFrame(out.rgb.data(), {h, w, 3, FrameDtype::kUint8}, FrameCodec::kZstd, zstd_level_);
+  }
+  out.vector.assign(observation.vector.begin(), observation.vector.end());
+  return out;
+}
+
+}  // namespace trackgym::actor

@@ -1,0 +1,329 @@
+// trackgym-actor: one simulator process of a training cluster. Runs the
+// environment with its own copy of the Q-network (one LibTorch thread),
+// epsilon-greedy; publishes fixed-length experience sequences and episode
+// results; applies the newest weights the learner broadcasts and follows the
+// curriculum level it publishes.
+//
+//   trackgym-actor --config run/config.yaml --actor-id 0 --num-actors 2
+//                  [--discovery HOST:PORT] [--max-episodes N] [--set key=value]
+//
+// Stops on SIGINT/SIGTERM (after the current step) or after --max-episodes.
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+#include <torch/torch.h>
+
+#include <chrono>
+#include <optional>
+
+#include "trackgym/actor/epsilon_schedule.h"
+#include "trackgym/actor/frame_history.h"
+#include "trackgym/actor/observation_encoder.h"
+#include "trackgym/actor/sequence_builder.h"
+#include "trackgym/common/application.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/common/message_validation.h"
+#include "trackgym/common/process_status.h"
+#include "trackgym/common/topic_reader.h"
+#include "trackgym/common/topic_writer.h"
+#include "trackgym/config/trackgym_config.h"
+#include "trackgym/learner/acting_policy.h"
+#include "trackgym/learner/weights_message.h"
+#include "trackgym/sim/drone_env.h"
+
+namespace trackgym::actor {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+FlatState Flatten(const learner::RecurrentState& state) {
+  FlatState flat;
+  if (state.h.defined()) {
+    const torch::Tensor h = state.h.reshape({-1}).contiguous(), c = state.c.reshape({-1}).contiguous();
+    flat.h.assign(h.data_ptr<float>(), h.data_ptr<float>() + h.numel());
+    flat.c.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  }
+  return flat;
+}
+
+class ActorApp : public Application {
+ public:
+  ActorApp(const TrackGymConfig& config, int actor_id, int num_actors, int64_t max_episodes)
+      : config_(config),
+        actor_id_(actor_id),
+        max_episodes_(max_episodes),
+        instance_("actor-" + std::to_string(actor_id)),
+        model_(Resolved(config)),
+        env_(config.env),
+        policy_(model_, config.actor.seed * 7919 + static_cast<uint64_t>(actor_id)),
+        encoder_(config.env.camera.max_depth, model_.use_rgb, config.actor.zstd_level),
+        history_(model_),
+        builder_(BuilderConfig(config, model_, actor_id)),
+        epsilon_(config.actor, actor_id, num_actors),
+        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_)),
+        experience_(participant_, topics::kExperience),
+        results_(participant_, topics::kEpisodeResults),
+        status_(participant_, topics::kStatus),
+        weights_(participant_, topics::kWeights, [](const msg::Weights& w) { return ValidateWeights(w); }, 2),
+        curriculum_(participant_, topics::kCurriculum,
+                    [](const msg::Curriculum& c) { return ValidateCurriculum(c); }, 4),
+        level_(config.env.curriculum.level),
+        // Unique across restarts of this actor id, so that the replay server
+        // never mistakes frames of a new episode for stored ones.
+        next_episode_id_(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::seconds>(
+                             std::chrono::system_clock::now().time_since_epoch())
+                                                    .count())
+                         << 24) {}
+
+  int run() override {
+    start_ = last_status_ = Clock::now();
+    if (!WaitForFirstWeights()) {
+      if (stop_.stopped()) return 0;
+      spdlog::warn("{}: no weights within {} s; acting with its initial network", instance_,
+                   config_.actor.wait_for_weights_s);
+    }
+    while (!stop_.stopped() && (max_episodes_ == 0 || episodes_ < max_episodes_)) {
+      if (!RunEpisode()) break;
+    }
+    PublishStatus();
+    (void)experience_.WaitForAcknowledgments(5s);
+    spdlog::info("{}: {} episodes, {} env steps, {} sequences", instance_, episodes_, env_steps_, sequences_);
+    return 0;
+  }
+
+  void stop() override { stop_.Stop(); }
+
+ private:
+  static learner::ModelConfig Resolved(const TrackGymConfig& config) {
+    learner::ModelConfig model = config.model;
+    learner::LearningConfig learning = config.learner;
+    learner::ApplyAlgorithmPreset(&learning, &model);
+    return model;
+  }
+
+  static SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const learner::ModelConfig& model,
+                                             int actor_id) {
+    SequenceBuilderConfig b;
+    b.actor_id = static_cast<uint32_t>(actor_id);
+    b.length = config.actor.sequence_length;
+    b.period = config.actor.sequence_period;
+    b.history_frames = model.frame_stack - 1;
+    b.burn_in = config.learner.burn_in;
+    b.gamma = config.learner.gamma;
+    b.priority_eta = config.learner.priority_eta;
+    b.use_rgb = model.use_rgb;
+    return b;
+  }
+
+  bool WaitForFirstWeights() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(config_.actor.wait_for_weights_s));
+    while (!stop_.stopped() && Clock::now() < deadline) {
+      if (ApplyNewestWeights(100ms)) return true;
+    }
+    return false;
+  }
+
+  // Applies the newest weights waiting (none: false, after `wait`).
+  bool ApplyNewestWeights(std::chrono::milliseconds wait) {
+    std::optional<msg::Weights> newest;
+    msg::Weights w;
+    if (weights_.Take(wait, &w).ok()) newest = std::move(w);
+    while (weights_.Take(0ms, &w).ok()) newest = std::move(w);
+    if (!newest || newest->version() <= weights_version_) return false;
+    const uint64_t version = newest->version();
+    const uint64_t published_ns = newest->publish_time_ns();
+    if (Status s = policy_.LoadWeights(learner::FromWeightsMessage(std::move(*newest))); !s.ok()) {
+      spdlog::error("{}: refused weights version {}: {}", instance_, version, s.ToString());
+      return false;
+    }
+    weights_skipped_ += weights_version_ > 0 && version > weights_version_ + 1 ? 1 : 0;
+    weights_version_ = version;
+    ++weights_applied_;
+    weights_latency_ms_ = static_cast<double>(learner::SystemTimeNs() - published_ns) / 1e6;
+    spdlog::debug("{}: applied weights version {} ({:.1f} ms after publishing)", instance_, version,
+                  weights_latency_ms_);
+    return true;
+  }
+
+  void FollowCurriculum() {
+    msg::Curriculum c;
+    while (curriculum_.Take(0ms, &c).ok()) {
+      if (static_cast<int>(c.level()) != level_) {
+        spdlog::info("{}: curriculum level {} -> {}", instance_, level_, c.level());
+        level_ = static_cast<int>(c.level());
+      }
+    }
+  }
+
+  // False when publishing stopped for good (shutdown).
+  bool Publish(std::vector<msg::Sequence>&& sequences) {
+    for (auto& s : sequences) {
+      const auto start = Clock::now();
+      while (true) {
+        const Status status = experience_.Write(s, 1000ms);
+        if (status.ok()) break;
+        if (stop_.stopped()) return false;
+        if (status.code() != StatusCode::kTimeout) {
+          spdlog::error("{}: {}", instance_, status.ToString());
+          return false;
+        }
+      }
+      blocked_s_ += Seconds(Clock::now() - start);
+      ++sequences_;
+    }
+    return true;
+  }
+
+  bool RunEpisode() {
+    FollowCurriculum();
+    env_.set_curriculum_level(level_);
+    const uint64_t episode_id = next_episode_id_++;
+    EncodedObservation observation = encoder_.Encode(env_.Reset(config_.actor.seed ^ (episode_id * 0x9E3779B97F4A7C15ull)));
+    history_.Reset(observation);
+    learner::RecurrentState state = policy_.InitialState();
+    builder_.Begin(episode_id, std::move(observation), Flatten(state));
+    const double epsilon = epsilon_.Value(env_steps_);
+    while (true) {
+      ApplyNewestWeights(0ms);
+      const auto act_start = Clock::now();
+      learner::ActResult act = policy_.Act(history_.Input(), state, epsilon);
+      act_s_ += Seconds(Clock::now() - act_start);
+      if (!Publish(builder_.Act(act.q_values, act.action, weights_version_))) return false;
+      const auto env_start = Clock::now();
+      sim::StepResult step = env_.Step(act.action);
+      env_s_ += Seconds(Clock::now() - env_start);
+      ++env_steps_;
+      EncodedObservation next = encoder_.Encode(step.observation);
+      history_.Push(next);
+      const StepEnd end = step.terminated ? StepEnd::kTerminated : step.truncated ? StepEnd::kTruncated : StepEnd::kNone;
+      std::vector<float> next_q;
+      if (end == StepEnd::kTruncated) next_q = policy_.Act(history_.Input(), act.state, 0).q_values;
+      if (!Publish(builder_.Step(static_cast<float>(step.reward), end, std::move(next), Flatten(act.state), next_q))) {
+        return false;
+      }
+      state = act.state;
+      if (Clock::now() - last_status_ >= std::chrono::duration<double>(config_.actor.status_period_s)) PublishStatus();
+      if (end != StepEnd::kNone) {
+        PublishResult(episode_id, step);
+        return true;
+      }
+      if (stop_.stopped()) return false;
+    }
+  }
+
+  void PublishResult(uint64_t episode_id, const sim::StepResult& step) {
+    ++episodes_;
+    const bool success = step.info.termination == Termination::kIntercepted;
+    successes_ += success ? 1 : 0;
+    msg::EpisodeResult r;
+    r.schema_version(msg::WIRE_SCHEMA_VERSION);
+    r.actor_id(static_cast<uint32_t>(actor_id_));
+    r.episode_id(episode_id);
+    r.episode_return(step.info.episode_return);
+    r.steps(static_cast<uint32_t>(step.info.step));
+    r.success(success);
+    r.termination(static_cast<uint8_t>(step.info.termination));
+    r.weights_version(weights_version_);
+    r.curriculum_level(static_cast<uint32_t>(env_.curriculum_level()));
+    if (Status s = results_.Write(r, 1000ms); !s.ok()) spdlog::warn("{}: episode result: {}", instance_, s.ToString());
+  }
+
+  void PublishStatus() {
+    const auto now = Clock::now();
+    const double period = Seconds(now - last_status_);
+    const double steps_per_s = period > 0 ? static_cast<double>(env_steps_ - status_steps_) / period : 0;
+    last_status_ = now;
+    status_steps_ = env_steps_;
+    const double steps = static_cast<double>(std::max<int64_t>(env_steps_, 1));
+    const Counters counters{{"env_steps", static_cast<double>(env_steps_)},
+                            {"env_steps_per_s", steps_per_s},
+                            {"episodes", static_cast<double>(episodes_)},
+                            {"successes", static_cast<double>(successes_)},
+                            {"sequences", static_cast<double>(sequences_)},
+                            {"weights_version", static_cast<double>(weights_version_)},
+                            {"weights_applied", static_cast<double>(weights_applied_)},
+                            {"weights_skipped", static_cast<double>(weights_skipped_)},
+                            {"weights_latency_ms", weights_latency_ms_},
+                            {"epsilon", epsilon_.Value(env_steps_)},
+                            {"curriculum_level", static_cast<double>(level_)},
+                            {"act_ms_per_step", 1000 * act_s_ / steps},
+                            {"env_ms_per_step", 1000 * env_s_ / steps},
+                            {"blocked_s", blocked_s_}};
+    (void)status_.Write(MakeProcessStatus("actor", instance_, Seconds(now - start_), counters), 500ms);
+  }
+
+  TrackGymConfig config_;
+  int actor_id_;
+  int64_t max_episodes_;
+  std::string instance_;
+  learner::ModelConfig model_;
+  sim::DroneEnv env_;
+  learner::ActingPolicy policy_;
+  ObservationEncoder encoder_;
+  FrameHistory history_;
+  SequenceBuilder builder_;
+  EpsilonSchedule epsilon_;
+  std::shared_ptr<DdsParticipant> participant_;
+  TopicWriter<msg::Sequence> experience_;
+  TopicWriter<msg::EpisodeResult> results_;
+  TopicWriter<msg::ProcessStatus> status_;
+  TopicReader<msg::Weights> weights_;
+  TopicReader<msg::Curriculum> curriculum_;
+  StopToken stop_;
+  int level_;
+  uint64_t next_episode_id_;
+  uint64_t weights_version_ = 0;
+  uint64_t weights_applied_ = 0;
+  uint64_t weights_skipped_ = 0;
+  double weights_latency_ms_ = 0;
+  int64_t env_steps_ = 0;
+  int64_t status_steps_ = 0;
+  int64_t episodes_ = 0;
+  int64_t successes_ = 0;
+  int64_t sequences_ = 0;
+  double act_s_ = 0, env_s_ = 0, blocked_s_ = 0;
+  Clock::time_point start_, last_status_;
+};
+
+}  // namespace
+}  // namespace trackgym::actor
+
+int main(int argc, char** argv) {
+  trackgym::BlockShutdownSignals();
+  std::string config_path, discovery;
+  std::vector<std::string> overrides;
+  int actor_id = 0, num_actors = 1;
+  int64_t max_episodes = 0;
+  CLI::App cli("TrackGym actor: simulator + local Q-network, publishing experience over DDS");
+  cli.add_option("--config", config_path, "run config YAML (default: built-in defaults)");
+  cli.add_option("--set", overrides, "override a config key, e.g. --set env.scene.kind=complex");
+  cli.add_option("--actor-id", actor_id, "this actor's index in [0, num-actors)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--num-actors", num_actors, "actors in the cluster (Ape-X epsilons)")->check(CLI::PositiveNumber);
+  cli.add_option("--discovery", discovery, "HOST:PORT of a Fast DDS discovery server (transport.discovery_server)");
+  cli.add_option("--max-episodes", max_episodes, "stop after this many episodes (0: until stopped)");
+  CLI11_PARSE(cli, argc, argv);
+  if (actor_id >= num_actors) {
+    std::fprintf(stderr, "trackgym-actor: --actor-id %d must be below --num-actors %d\n", actor_id, num_actors);
+    return 2;
+  }
+  try {
+    if (!discovery.empty()) overrides.push_back("transport.discovery_server=" + discovery);
+    const auto config = config_path.empty()
+                            ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(overrides)
+                            : trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, overrides);
+    trackgym::InitLogging(config.logging, "trackgym-actor-" + std::to_string(actor_id));
+    torch::set_num_threads(1);
+    trackgym::actor::ActorApp app(config, actor_id, num_actors, max_episodes);
+    return trackgym::RunUntilShutdownSignal(app);
+  } catch (const trackgym::ConfigError& e) {
+    std::fprintf(stderr, "trackgym-actor: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "trackgym-actor: %s\n", e.what());
+    return 1;
+  }
+}

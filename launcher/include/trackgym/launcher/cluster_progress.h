@@ -1,0 +1,46 @@
+#pragma once
+// ClusterProgress: the newest heartbeat of every process of a run, and the
+// one-line summary `trackgym train` shows. One thread.
+
+#include <trackgym/msg/Telemetry.h>
+
+#include <map>
+#include <string>
+
+namespace trackgym::launcher {
+
+struct ClusterTotals {
+  double env_steps = 0;
+  double env_steps_per_s = 0;
+  double episodes = 0;          // as the learner counted them
+  double success_rate = 0;      // over the learner's recent window
+  double curriculum_level = 0;
+  double updates = 0;
+  double updates_per_s = 0;
+  double trained_steps_per_s = 0;
+  double data_wait_fraction = 0;
+  double weights_version = 0;
+  double min_actor_weights_version = 0;
+  double replay_items = 0;
+  double priority_updates = 0;
+  int actors = 0;               // actors heard from within the last 5 s
+};
+
+class ClusterProgress {
+ public:
+  void Observe(const msg::ProcessStatus& status, double now_s);
+  ClusterTotals Totals(double now_s) const;
+  // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ..."
+  std::string Line(double elapsed_s, double duration_s, int restarts, double now_s) const;
+
+ private:
+  struct Entry {
+    msg::ProcessStatus status;
+    double received_s = 0;
+  };
+  std::map<std::string, Entry> latest_;
+};
+
+std::string FormatClock(double seconds);  // "m:ss" or "h:mm:ss"
+
+}  // namespace trackgym::launcher

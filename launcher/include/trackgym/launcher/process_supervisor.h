@@ -1,0 +1,68 @@
+#pragma once
+// ProcessSupervisor: the child processes of `trackgym train`. Each child runs
+// in its own process group (so that a terminal's Ctrl-C reaches only the
+// launcher, which then stops children in order), gets SIGTERM if the
+// launcher dies, and writes stdout and stderr to its log file (appended).
+//
+// Called from one thread. Poll() reaps children without blocking and
+// restarts those marked `restart` that died, after `restart_delay`.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace trackgym::launcher {
+
+struct ChildSpec {
+  std::string name;               // "replay", "learner", "actor-0", ...
+  std::vector<std::string> argv;  // argv[0]: path of the executable
+  std::string log_file;
+  bool restart = false;           // restart when it dies (actors)
+};
+
+struct ChildExit {
+  std::string name;
+  int code = 0;                   // exit status, or 128 + signal
+  bool restarted = false;
+};
+
+class ProcessSupervisor {
+ public:
+  explicit ProcessSupervisor(std::chrono::milliseconds restart_delay = std::chrono::milliseconds(1000));
+  ~ProcessSupervisor();  // SIGKILLs and reaps anything still running
+  ProcessSupervisor(const ProcessSupervisor&) = delete;
+  ProcessSupervisor& operator=(const ProcessSupervisor&) = delete;
+
+  // Throws std::runtime_error if the process cannot be started.
+  void Start(const ChildSpec& spec);
+  // Reaps exited children; restarts those due. Returns what exited.
+  std::vector<ChildExit> Poll();
+  // SIGTERM to the named children, then waits up to `timeout` for them, then
+  // SIGKILLs what is left. Names with no running child are ignored.
+  void Stop(const std::vector<std::string>& names, std::chrono::milliseconds timeout);
+
+  bool running(const std::string& name) const;
+  pid_t pid(const std::string& name) const;  // -1 when not running
+  int restarts() const { return restarts_; }
+  // "name pid" per running child, one per line (written into the run directory).
+  std::string Table() const;
+
+ private:
+  struct Child {
+    ChildSpec spec;
+    pid_t pid = -1;
+    std::chrono::steady_clock::time_point restart_at{};
+    bool awaiting_restart = false;
+  };
+  pid_t Spawn(const ChildSpec& spec);
+  Child* Find(const std::string& name);
+  const Child* Find(const std::string& name) const;
+
+  std::chrono::milliseconds restart_delay_;
+  std::vector<Child> children_;
+  int restarts_ = 0;
+};
+
+}  // namespace trackgym::launcher

@@ -1,0 +1,19 @@
+#pragma once
+// Fast DDS shared-memory files (/dev/shm/fastrtps_*) are removed by a process
+// that exits cleanly, but not by one that was killed (SIGKILL, crash). After
+// a run, the launcher removes the files that appeared during the run and that
+// no live process still has open or mapped. O(processes × their maps).
+
+#include <set>
+#include <string>
+
+namespace trackgym::launcher {
+
+// Names of the Fast DDS files in `shm_dir` now.
+std::set<std::string> FastDdsShmFiles(const std::string& shm_dir = "/dev/shm");
+
+// Removes files of `shm_dir` not in `before` and in use by no process;
+// returns how many it removed.
+int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir = "/dev/shm");
+
+}  // namespace trackgym::launcher

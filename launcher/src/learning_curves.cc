@@ -1,0 +1,119 @@
+#include "trackgym/launcher/learning_curves.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+namespace trackgym::launcher {
+
+Status ReadEpisodes(const std::string& csv_path, std::vector<EpisodeRow>* rows, int* skipped) {
+  std::ifstream in(csv_path);
+  if (!in) return Status::NotFound("cannot read " + csv_path);
+  std::string line;
+  std::getline(in, line);  // header
+  int bad = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (f.size() != 9) {
+      ++bad;
+      continue;
+    }
+    try {
+      EpisodeRow r;
+      r.time_s = std::stod(f[0]);
+      r.episode_return = std::stod(f[3]);
+      r.steps = std::stoi(f[4]);
+      r.success = f[5] == "1";
+      r.curriculum_level = std::stoi(f[7]);
+      rows->push_back(r);
+    } catch (const std::exception&) {
+      ++bad;
+    }
+  }
+  if (skipped != nullptr) *skipped = bad;
+  return Status::Ok();
+}
+
+std::vector<double> MovingAverage(const std::vector<double>& values, int window) {
+  std::vector<double> out(values.size());
+  double sum = 0;
+  for (size_t i = 0; i < values.size(); ++i) {
+    sum += values[i];
+    if (i >= static_cast<size_t>(window)) sum -= values[i - static_cast<size_t>(window)];
+    out[i] = sum / static_cast<double>(std::min(i + 1, static_cast<size_t>(window)));
+  }
+  return out;
+}
+
+namespace {
+
+// One chart: raw values as light points (optional), the average as a line.
+Status Plot(const std::vector<double>& raw, const std::vector<double>& average, double lo, double hi,
+            const std::string& title, const std::string& y_label, const std::string& path) {
+  const int width = 900, height = 500, left = 80, right = 20, top = 40, bottom = 60;
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const double n = static_cast<double>(std::max<size_t>(average.size(), 2) - 1);
+  auto px = [&](size_t i, double v) {
+    const double x = left + (width - left - right) * static_cast<double>(i) / n;
+    const double y = top + (height - top - bottom) * (1.0 - (std::clamp(v, lo, hi) - lo) / (hi - lo));
+    return cv::Point(static_cast<int>(x), static_cast<int>(y));
+  };
+  const cv::Scalar axis(60, 60, 60), grid(225, 225, 225);
+  for (int k = 0; k <= 5; ++k) {
+    const double v = lo + (hi - lo) * k / 5.0;
+    const cv::Point a = px(0, v), b = px(average.size() - 1, v);
+    cv::line(img, cv::Point(left, a.y), cv::Point(width - right, b.y), grid, 1);
+    std::ostringstream label;
+    label << std::round(v * 10) / 10;
+    cv::putText(img, label.str(), cv::Point(8, a.y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, axis, 1, cv::LINE_AA);
+  }
+  for (int k = 0; k <= 5; ++k) {
+    const size_t i = static_cast<size_t>(std::round(n * k / 5.0));
+    const cv::Point p = px(i, lo);
+    cv::line(img, cv::Point(p.x, height - bottom), cv::Point(p.x, height - bottom + 5), axis, 1);
+    cv::putText(img, std::to_string(i + 1), cv::Point(p.x - 12, height - bottom + 22), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                axis, 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, cv::Point(left, top), cv::Point(width - right, height - bottom), axis, 1);
+  for (size_t i = 0; i < raw.size(); ++i) cv::circle(img, px(i, raw[i]), 1, cv::Scalar(230, 190, 150), -1);
+  for (size_t i = 1; i < average.size(); ++i) {
+    cv::line(img, px(i - 1, average[i - 1]), px(i, average[i]), cv::Scalar(180, 80, 20), 2, cv::LINE_AA);
+  }
+  cv::putText(img, title, cv::Point(left, 26), cv::FONT_HERSHEY_SIMPLEX, 0.6, axis, 1, cv::LINE_AA);
+  cv::putText(img, "episode", cv::Point(width / 2 - 30, height - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5, axis, 1,
+              cv::LINE_AA);
+  cv::putText(img, y_label, cv::Point(left + 6, top + 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, axis, 1, cv::LINE_AA);
+  const std::string tmp = path + ".tmp.png";
+  if (!cv::imwrite(tmp, img) || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    return Status::Internal("cannot write " + path);
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status PlotLearningCurves(const std::vector<EpisodeRow>& rows, const std::string& dir, int window) {
+  if (rows.empty()) return Status::InvalidArgument("no episodes to plot");
+  std::vector<double> returns, successes;
+  for (const auto& r : rows) {
+    returns.push_back(r.episode_return);
+    successes.push_back(r.success ? 100.0 : 0.0);
+  }
+  const auto [min_it, max_it] = std::minmax_element(returns.begin(), returns.end());
+  const double lo = std::floor(*min_it / 50) * 50, hi = std::max(lo + 50, std::ceil(*max_it / 50) * 50);
+  const std::string w = std::to_string(window);
+  if (Status s = Plot(returns, MovingAverage(returns, window), lo, hi,
+                      "Episode reward (points) and its " + w + "-episode average", "reward", dir + "/reward.png");
+      !s.ok()) {
+    return s;
+  }
+  return Plot({}, MovingAverage(successes, window), 0, 100, "Success rate over the last " + w + " episodes",
+              "success %", dir + "/success.png");
+}
+
+}  // namespace trackgym::launcher

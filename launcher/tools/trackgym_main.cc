@@ -1,0 +1,430 @@
+// trackgym: the one command of TrackGym.
+//
+//   trackgym train --config configs/basic.yaml [--actors N] [--duration 30m] [--run-dir DIR] [--set k=v]
+//   trackgym train --resume DIR [--duration 30m]
+//   trackgym eval  --checkpoint RUN_OR_CHECKPOINT [--env complex] [--episodes 100] [--level L] [--record DIR]
+//   trackgym play  --log DIR [--rate R] ...      (runs trackgym-play)
+//
+// train starts a replay server, a learner and N actors on this machine, keeps
+// them alive (a dead actor is restarted), shows progress on one line, and
+// stops everything in order on Ctrl-C or at the end of the duration: actors,
+// then the learner (final checkpoint), then the replay server (final
+// checkpoint). The run directory then holds config.yaml, logs/, metrics.jsonl,
+// episodes.csv, checkpoints/, replay_checkpoints/, reward.png, success.png.
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+#include <torch/torch.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <thread>
+
+#include "trackgym/actor/frame_history.h"
+#include "trackgym/actor/observation_encoder.h"
+#include "trackgym/common/application.h"
+#include "trackgym/common/checkpoint_directory.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/common/message_validation.h"
+#include "trackgym/common/process_status.h"
+#include "trackgym/common/topic_reader.h"
+#include "trackgym/config/trackgym_config.h"
+#include "trackgym/launcher/cluster_progress.h"
+#include "trackgym/launcher/learning_curves.h"
+#include "trackgym/launcher/process_supervisor.h"
+#include "trackgym/launcher/shm_janitor.h"
+#include "trackgym/learner/acting_policy.h"
+#include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/sim/drone_env.h"
+#include "trackgym/sim/episode_recorder.h"
+
+namespace trackgym::launcher {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Next to this executable when installed, else where the build put it.
+std::string ToolPath(const std::string& name, const char* build_path) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && fs::exists(self.parent_path() / name)) return (self.parent_path() / name).string();
+  return build_path;
+}
+
+// "90", "90s", "30m", "1h", "1h30m" → seconds; throws ConfigError otherwise.
+double ParseDuration(const std::string& text) {
+  static const std::regex kPattern(R"(^(?:(\d+)h)?(?:(\d+)m)?(?:(\d+(?:\.\d+)?)s?)?$)");
+  std::smatch m;
+  if (text.empty() || !std::regex_match(text, m, kPattern)) {
+    throw ConfigError("--duration", text, "must look like 90s, 30m, 1h or 1h30m");
+  }
+  double s = 0;
+  if (m[1].matched) s += 3600 * std::stod(m[1]);
+  if (m[2].matched) s += 60 * std::stod(m[2]);
+  if (m[3].matched) s += std::stod(m[3]);
+  if (s <= 0) throw ConfigError("--duration", text, "must be positive");
+  return s;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  {
+    std::ofstream out(path + ".tmp");
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+  fs::rename(path + ".tmp", path);
+}
+
+std::string TimestampedRunDir() {
+  const std::time_t now = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof(buf), "runs/train-%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
+
+struct TrainOptions {
+  std::string config_path = "configs/basic.yaml";
+  std::vector<std::string> overrides;
+  int actors = 0;  // 0: one per core beyond the learner's, at least 1
+  std::string duration = "60m";
+  std::string run_dir;
+  std::string resume;
+};
+
+class TrainApp : public Application {
+ public:
+  explicit TrainApp(const TrainOptions& options) : options_(options) {
+    duration_s_ = ParseDuration(options.duration);
+    if (!options.resume.empty()) {
+      run_dir_ = options.resume;
+      if (!fs::exists(run_dir_ + "/config.yaml")) {
+        throw std::runtime_error("--resume " + run_dir_ + ": no config.yaml there (not a run directory)");
+      }
+      config_ = LoadConfig<TrackGymConfig>(run_dir_ + "/config.yaml", options.overrides);
+    } else {
+      run_dir_ = options.run_dir.empty() ? TimestampedRunDir() : options.run_dir;
+      if (fs::exists(run_dir_ + "/config.yaml")) {
+        throw std::runtime_error(run_dir_ + " already holds a run; continue it with --resume " + run_dir_);
+      }
+      config_ = LoadConfig<TrackGymConfig>(options.config_path, options.overrides);
+    }
+    if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    actors_ = options.actors > 0 ? options.actors : std::max(1, cores - 1);
+    fs::create_directories(run_dir_ + "/logs");
+    config_path_ = run_dir_ + "/config.yaml";
+    WriteFileAtomically(config_path_, ConfigToYaml(config_));
+    participant_ = std::make_shared<DdsParticipant>(config_.transport, "trackgym-train");
+    status_ = std::make_unique<TopicReader<msg::ProcessStatus>>(
+        participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
+  }
+
+  int run() override {
+    const auto shm_before = FastDdsShmFiles();
+    const bool resume = !options_.resume.empty();
+    start_ = Clock::now();
+    std::printf("trackgym train: %d actors, %s, run directory %s\n", actors_, FormatClock(duration_s_).c_str(),
+                run_dir_.c_str());
+    std::vector<std::string> replay{ToolPath("trackgym-replay", TRACKGYM_REPLAY_PATH), "--config", config_path_};
+    if (resume) replay.push_back("--restore");
+    supervisor_.Start({"replay", replay, run_dir_ + "/logs/replay.log", false});
+    std::vector<std::string> learner{ToolPath("trackgym-learner", TRACKGYM_LEARNER_PATH), "--config", config_path_,
+                                     "--run-dir", run_dir_};
+    if (resume) learner.push_back("--resume");
+    supervisor_.Start({"learner", learner, run_dir_ + "/logs/learner.log", false});
+    for (int i = 0; i < actors_; ++i) {
+      const std::string name = "actor-" + std::to_string(i);
+      supervisor_.Start({name,
+                         {ToolPath("trackgym-actor", TRACKGYM_ACTOR_PATH), "--config", config_path_, "--actor-id",
+                          std::to_string(i), "--num-actors", std::to_string(actors_)},
+                         run_dir_ + "/logs/" + name + ".log",
+                         true});
+    }
+    WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
+    const int code = Supervise();
+    Shutdown();
+    const int removed = RemoveOrphanedShm(shm_before);
+    if (removed > 0) spdlog::info("removed {} shared-memory files left by killed processes", removed);
+    Summarize();
+    return code;
+  }
+
+  void stop() override { stop_.Stop(); }
+
+ private:
+  double Now() const { return Seconds(Clock::now() - start_); }
+
+  int Supervise() {
+    const bool tty = ::isatty(STDOUT_FILENO) != 0;
+    auto last_line = Clock::now() - 1h;
+    int restarts_written = 0;
+    while (!stop_.WaitFor(200ms)) {
+      msg::ProcessStatus s;
+      while (status_->Take(0ms, &s).ok()) {
+        progress_.Observe(s, Now());
+        if (s.role() == "learner" && CounterValue(s, "updates") > 0) {
+          wait_fraction_sum_ += CounterValue(s, "data_wait_fraction");
+          ++wait_fraction_samples_;
+        }
+      }
+      for (const ChildExit& e : supervisor_.Poll()) {
+        if (e.restarted) {
+          if (tty) std::printf("\n");
+          spdlog::warn("{} exited with code {}; restarting it", e.name, e.code);
+        } else if (e.name == "learner" && e.code == 0) {
+          if (tty) std::printf("\n");
+          spdlog::info("learner finished (training.max_updates reached)");
+          return 0;
+        } else {
+          if (tty) std::printf("\n");
+          spdlog::error("{} exited with code {}; stopping the run (see {}/logs/{}.log)", e.name, e.code, run_dir_,
+                        e.name);
+          return 1;
+        }
+      }
+      if (supervisor_.restarts() != restarts_written) {
+        restarts_written = supervisor_.restarts();
+        WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
+      }
+      if (Now() >= duration_s_) break;
+      const auto since = Clock::now() - last_line;
+      if ((tty && since >= 1s) || since >= 30s) {
+        const std::string line = progress_.Line(Now(), duration_s_, supervisor_.restarts(), Now());
+        if (tty) {
+          std::printf("\r\033[K%s", line.c_str());
+        } else {
+          std::printf("%s\n", line.c_str());
+        }
+        std::fflush(stdout);
+        last_line = Clock::now();
+      }
+    }
+    if (tty) std::printf("\n");
+    return 0;
+  }
+
+  void Shutdown() {
+    std::vector<std::string> actors;
+    for (int i = 0; i < actors_; ++i) actors.push_back("actor-" + std::to_string(i));
+    supervisor_.Stop(actors, 15s);
+    supervisor_.Stop({"learner"}, 120s);
+    supervisor_.Stop({"replay"}, 300s);
+    fs::remove(run_dir_ + "/processes");
+  }
+
+  void Summarize() {
+    const ClusterTotals t = progress_.Totals(Now());
+    const double elapsed = Now();
+    std::printf(
+        "trackgym train: %.0f s, %.0f env steps (%.1f steps/s), %.0f updates (%.2f/s), data wait %.1f%%, "
+        "%.0f episodes, recent success %.0f%%, curriculum level %.0f, %d actor restarts\n",
+        elapsed, t.env_steps, t.env_steps / std::max(elapsed, 1.0), t.updates, t.updates / std::max(elapsed, 1.0),
+        wait_fraction_samples_ ? 100 * wait_fraction_sum_ / wait_fraction_samples_ : 0.0, t.episodes,
+        100 * t.success_rate, t.curriculum_level, supervisor_.restarts());
+    std::vector<EpisodeRow> rows;
+    if (ReadEpisodes(run_dir_ + "/episodes.csv", &rows).ok() && !rows.empty()) {
+      if (Status s = PlotLearningCurves(rows, run_dir_); !s.ok()) {
+        spdlog::warn("learning curves: {}", s.ToString());
+      } else {
+        std::printf("learning curves: %s/reward.png, %s/success.png\n", run_dir_.c_str(), run_dir_.c_str());
+      }
+    }
+  }
+
+  TrainOptions options_;
+  TrackGymConfig config_;
+  std::string run_dir_;
+  std::string config_path_;
+  double duration_s_ = 0;
+  int actors_ = 1;
+  std::shared_ptr<DdsParticipant> participant_;
+  std::unique_ptr<TopicReader<msg::ProcessStatus>> status_;
+  ProcessSupervisor supervisor_;
+  ClusterProgress progress_;
+  StopToken stop_;
+  Clock::time_point start_;
+  double wait_fraction_sum_ = 0;
+  int wait_fraction_samples_ = 0;
+};
+
+struct EvalOptions {
+  std::string checkpoint;
+  std::string config_path;  // default: the run's config.yaml
+  std::vector<std::string> overrides;
+  std::string env;          // basic | complex | complex_indoor: the scene to evaluate in
+  int episodes = 100;
+  int level = -1;           // -1: the config's env.curriculum.level
+  double epsilon = 0.0;
+  uint64_t seed = 1000000;  // far from the actors' seeds
+  std::string record;
+};
+
+// A checkpoint-N directory, or a checkpoints/ directory, or a run directory.
+std::string ResolveCheckpoint(const std::string& given) {
+  if (fs::exists(fs::path(given) / "MANIFEST")) return given;
+  for (const std::string& dir : {given + "/checkpoints", given}) {
+    const std::string newest = NewestCheckpoint(dir, "MANIFEST");
+    if (!newest.empty()) return newest;
+  }
+  throw std::runtime_error("--checkpoint " + given + ": no learner checkpoint there");
+}
+
+std::string FindRunConfig(const std::string& checkpoint) {
+  for (fs::path p = fs::absolute(checkpoint); !p.empty() && p != p.root_path(); p = p.parent_path()) {
+    if (fs::exists(p / "config.yaml")) return (p / "config.yaml").string();
+  }
+  throw std::runtime_error("no config.yaml above " + checkpoint + "; pass --config");
+}
+
+class EvalApp : public Application {
+ public:
+  explicit EvalApp(const EvalOptions& o) : options_(o), checkpoint_(ResolveCheckpoint(o.checkpoint)) {
+    std::vector<std::string> overrides = o.overrides;
+    if (o.env == "complex" || o.env == "complex_indoor") {
+      overrides.push_back("env.scene.kind=complex");
+      overrides.push_back(std::string("env.scene.variant=") + (o.env == "complex" ? "outdoor" : "indoor"));
+    } else if (o.env == "basic") {
+      overrides.push_back("env.scene.kind=basic");
+    }
+    config_ = LoadConfig<TrackGymConfig>(o.config_path.empty() ? FindRunConfig(checkpoint_) : o.config_path,
+                                         overrides);
+    if (o.level >= 0) config_.env.curriculum.level = std::min(o.level, config_.env.curriculum.max_level);
+  }
+
+  int run() override {
+    learner::R2d2Learner trained(config_.model, config_.learner);
+    if (Status s = trained.LoadCheckpoint(checkpoint_); !s.ok()) {
+      std::fprintf(stderr, "trackgym eval: %s: %s\n", checkpoint_.c_str(), s.ToString().c_str());
+      return 1;
+    }
+    const learner::ModelConfig& model = trained.model_config();
+    learner::ActingPolicy policy(model, options_.seed);
+    if (Status s = policy.LoadWeights(learner::ExportWeights(trained.online())); !s.ok()) {
+      std::fprintf(stderr, "trackgym eval: %s\n", s.ToString().c_str());
+      return 1;
+    }
+    sim::DroneEnv env(config_.env);
+    actor::ObservationEncoder encoder(config_.env.camera.max_depth, model.use_rgb, 1);
+    actor::FrameHistory history(model);
+    int done = 0, successes = 0;
+    double steps_in_successes = 0, total_return = 0;
+    for (int e = 0; e < options_.episodes && !stop_.stopped(); ++e) {
+      sim::Observation obs = env.Reset(options_.seed + static_cast<uint64_t>(e));
+      std::optional<sim::EpisodeRecorder> recorder;
+      if (!options_.record.empty()) {
+        recorder.emplace(options_.record + "/episode_" + std::to_string(e), config_.env.camera.max_depth,
+                         1.0 / config_.env.actions.control_period_s, 4, true, false);
+        recorder->Add(obs, sim::EpisodeRecorder::StartCaption(env.Measure()), 0);
+      }
+      history.Reset(encoder.Encode(obs));
+      learner::RecurrentState state = policy.InitialState();
+      sim::StepResult step;
+      while (true) {
+        learner::ActResult act = policy.Act(history.Input(), state, options_.epsilon);
+        step = env.Step(act.action);
+        if (recorder) recorder->Add(step.observation, sim::EpisodeRecorder::StepCaption(step, act.action), step.info.step);
+        history.Push(encoder.Encode(step.observation));
+        state = act.state;
+        if (step.terminated || step.truncated) break;
+      }
+      ++done;
+      total_return += step.info.episode_return;
+      if (step.info.termination == Termination::kIntercepted) {
+        ++successes;
+        steps_in_successes += step.info.step;
+      }
+    }
+    if (done == 0) return 1;
+    std::printf("checkpoint %s (update %lld), %s scene, curriculum level %d, %d episodes, epsilon %.2f\n",
+                checkpoint_.c_str(), static_cast<long long>(trained.updates()), config_.env.scene.kind.c_str(),
+                config_.env.curriculum.level, done, options_.epsilon);
+    std::printf("| algorithm | success %% | mean interception steps | mean reward |\n");
+    std::printf("|---|---|---|---|\n");
+    std::printf("| %s | %.1f | %s | %.1f |\n", config_.learner.algorithm.c_str(), 100.0 * successes / done,
+                successes ? std::to_string(static_cast<int>(std::lround(steps_in_successes / successes))).c_str() : "-",
+                total_return / done);
+    return 0;
+  }
+
+  void stop() override { stop_.Stop(); }
+
+ private:
+  EvalOptions options_;
+  std::string checkpoint_;
+  TrackGymConfig config_;
+  StopToken stop_;
+};
+
+}  // namespace
+}  // namespace trackgym::launcher
+
+int main(int argc, char** argv) {
+  using namespace trackgym::launcher;
+  trackgym::BlockShutdownSignals();
+  if (argc >= 2 && std::string(argv[1]) == "play") {
+    // The replay tool itself: same flags, same behaviour.
+    const std::string play = ToolPath("trackgym-play", TRACKGYM_PLAY_PATH);
+    std::vector<char*> args{const_cast<char*>(play.c_str())};
+    for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+    args.push_back(nullptr);
+    sigset_t all;
+    sigfillset(&all);
+    ::sigprocmask(SIG_UNBLOCK, &all, nullptr);
+    ::execv(play.c_str(), args.data());
+    std::perror(("trackgym play: cannot execute " + play).c_str());
+    return 1;
+  }
+  CLI::App cli("TrackGym: train a drone to intercept another with deep RL, over DDS");
+  cli.require_subcommand(1);
+  TrainOptions train;
+  CLI::App* train_cmd = cli.add_subcommand("train", "run a local training cluster: replay server, learner, actors");
+  train_cmd->add_option("--config", train.config_path, "run config YAML")->capture_default_str();
+  train_cmd->add_option("--set", train.overrides, "override a config key, e.g. --set learner.learning_rate=3e-4");
+  train_cmd->add_option("--actors", train.actors, "actor processes (default: cores - 1, at least 1)")
+      ->check(CLI::Range(1, 256));
+  train_cmd->add_option("--duration", train.duration, "wall-clock time: 90s, 30m, 1h30m")->capture_default_str();
+  train_cmd->add_option("--run-dir", train.run_dir, "run directory (default: runs/train-<date>-<time>)");
+  train_cmd->add_option("--resume", train.resume, "continue the run in this directory from its checkpoints");
+  cli.add_subcommand("play", "re-publish a logged experience stream (trackgym-play; see trackgym play --help)");
+  EvalOptions eval;
+  CLI::App* eval_cmd = cli.add_subcommand("eval", "evaluate a checkpoint: success %, interception steps, reward");
+  eval_cmd->add_option("--checkpoint", eval.checkpoint, "run directory, checkpoints/ or checkpoint-N")->required();
+  eval_cmd->add_option("--config", eval.config_path, "run config (default: the run's config.yaml)");
+  eval_cmd->add_option("--set", eval.overrides, "override a config key");
+  eval_cmd->add_option("--env", eval.env, "scene: basic, complex, complex_indoor (default: the run's)")
+      ->check(CLI::IsMember({"basic", "complex", "complex_indoor"}));
+  eval_cmd->add_option("--episodes", eval.episodes)->check(CLI::PositiveNumber)->capture_default_str();
+  eval_cmd->add_option("--level", eval.level, "curriculum level (default: the config's env.curriculum.level)");
+  eval_cmd->add_option("--epsilon", eval.epsilon, "exploration while evaluating")->check(CLI::Range(0.0, 1.0));
+  eval_cmd->add_option("--seed", eval.seed, "seed of the first episode (then +1)")->capture_default_str();
+  eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    if (train_cmd->parsed()) {
+      trackgym::InitLogging({}, "trackgym-train");
+      TrainApp app(train);
+      return trackgym::RunUntilShutdownSignal(app);
+    }
+    trackgym::InitLogging({}, "trackgym-eval");
+    torch::set_num_threads(1);
+    EvalApp app(eval);
+    return trackgym::RunUntilShutdownSignal(app);
+  } catch (const trackgym::ConfigError& e) {
+    std::fprintf(stderr, "trackgym: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "trackgym: %s\n", e.what());
+    return 1;
+  }
+}

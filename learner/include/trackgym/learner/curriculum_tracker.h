@@ -1,0 +1,35 @@
+#pragma once
+// CurriculumTracker: decides the curriculum level from episode results. The
+// level rises by one (up to max_level) once `window` episodes were played at
+// the current level and the success rate over the last `window` of them
+// reaches the threshold; results from other levels (actors that had not yet
+// switched) do not count. One thread; O(1) per result.
+
+#include <cstdint>
+#include <deque>
+
+#include "trackgym/learner/training_config.h"
+
+namespace trackgym::learner {
+
+class CurriculumTracker {
+ public:
+  CurriculumTracker(const CurriculumSchedule& schedule, int start_level, int max_level);
+
+  // Returns true when this result raised the level.
+  bool Observe(bool success, int level_played);
+
+  int level() const { return level_; }
+  // Over the last `window` results at the current level (0 if none yet).
+  double success_rate() const;
+  uint64_t episodes() const { return episodes_; }
+
+ private:
+  CurriculumSchedule schedule_;
+  int level_;
+  int max_level_;
+  std::deque<bool> recent_;
+  uint64_t episodes_ = 0;
+};
+
+}  // namespace trackgym::learner

@@ -1,0 +1,51 @@
+#pragma once
+// TrainingConfig: what the learner process does around each update — batch
+// size and prefetching, weight broadcasts, checkpoints, the curriculum, and
+// when to stop (the `training` section of a run's YAML file). No LibTorch.
+
+#include <cstdint>
+#include <string>
+
+namespace trackgym::learner {
+
+struct CurriculumSchedule {
+  bool enabled = true;
+  // The level rises by one when at least `window` episodes were played at the
+  // current level and the success rate of the last `window` passes this.
+  double success_threshold = 0.7;
+  int window = 50;
+
+  template <typename A> void Serialize(A* a) {
+    a->Visit("enabled", &enabled);
+    a->Visit("success_threshold", &success_threshold);
+    a->Visit("window", &window);
+  }
+  void Validate() const;
+};
+
+struct TrainingConfig {
+  int batch_size = 32;            // sequences per update
+  int prefetch_batches = 4;       // batches the replay server may prepare ahead
+  int weights_period = 10;        // updates between weight broadcasts
+  std::string weights_dtype = "float32";  // float32 | float16 on the wire
+  double checkpoint_period_s = 300;
+  int keep_checkpoints = 2;
+  int64_t max_updates = 0;        // stop after this many updates; 0: until stopped
+  double status_period_s = 1.0;
+  CurriculumSchedule curriculum;
+
+  template <typename A> void Serialize(A* a) {
+    a->Visit("batch_size", &batch_size);
+    a->Visit("prefetch_batches", &prefetch_batches);
+    a->Visit("weights_period", &weights_period);
+    a->Visit("weights_dtype", &weights_dtype);
+    a->Visit("checkpoint_period_s", &checkpoint_period_s);
+    a->Visit("keep_checkpoints", &keep_checkpoints);
+    a->Visit("max_updates", &max_updates);
+    a->Visit("status_period_s", &status_period_s);
+    a->Visit("curriculum", &curriculum);
+  }
+  void Validate() const;
+};
+
+}  // namespace trackgym::learner

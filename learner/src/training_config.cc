@@ -1,0 +1,28 @@
+#include "trackgym/learner/training_config.h"
+
+#include "trackgym/common/config_error.h"
+
+namespace trackgym::learner {
+
+void CurriculumSchedule::Validate() const {
+  ConfigCheck(success_threshold > 0 && success_threshold <= 1, "success_threshold",
+              std::to_string(success_threshold), "must be in (0, 1]");
+  ConfigCheck(window >= 1, "window", std::to_string(window), "must be >= 1");
+}
+
+void TrainingConfig::Validate() const {
+  ConfigCheck(batch_size >= 1 && batch_size <= 4096, "batch_size", std::to_string(batch_size),
+              "must be in [1, 4096]");
+  ConfigCheck(prefetch_batches >= 1 && prefetch_batches <= 64, "prefetch_batches",
+              std::to_string(prefetch_batches), "must be in [1, 64]");
+  ConfigCheck(weights_period >= 1, "weights_period", std::to_string(weights_period), "must be >= 1");
+  ConfigCheck(weights_dtype == "float32" || weights_dtype == "float16", "weights_dtype", weights_dtype,
+              "must be float32 or float16");
+  ConfigCheck(checkpoint_period_s > 0, "checkpoint_period_s", std::to_string(checkpoint_period_s), "must be > 0");
+  ConfigCheck(keep_checkpoints >= 1, "keep_checkpoints", std::to_string(keep_checkpoints), "must be >= 1");
+  ConfigCheck(max_updates >= 0, "max_updates", std::to_string(max_updates), "must be >= 0");
+  ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
+  ValidateSection("curriculum", curriculum);
+}
+
+}  // namespace trackgym::learner
