@@ -6,13 +6,16 @@
 //    same input, and the ratio full / bare;
 //  - acting latency: one observation, batch 1, 1 thread.
 //
-//   learner_updates [--sequence 8] [--burn-in 2] [--updates 3]
+//   learner_updates [--sequence 8] [--burn-in 2] [--updates 3] [--batch 32] [--config configs/basic.yaml]
 
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
+#include "trackgym/config/trackgym_config.h"
+#include "trackgym/common/config_loader.h"
 #include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 
@@ -47,25 +50,33 @@ double SecondsPerCall(int calls, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int sequence = 8, burn_in = 2, updates = 3, batch_size = 32;
+  int sequence = 8, burn_in = 2, updates = 3, batch_size = 32, threads = 2;
+  std::string config_path;
   CLI::App cli("TrackGym learner speed");
+  cli.add_option("--config", config_path, "measure this run config's model and learner (its own resolution only)");
   cli.add_option("--sequence", sequence, "steps per sequence, burn-in included");
   cli.add_option("--burn-in", burn_in);
   cli.add_option("--updates", updates, "timed updates per row")->check(CLI::PositiveNumber);
   cli.add_option("--batch", batch_size)->check(CLI::PositiveNumber);
+  cli.add_option("--threads", threads, "intra-op threads for learning")->check(CLI::PositiveNumber);
   CLI11_PARSE(cli, argc, argv);
 
-  std::printf("batch %d x %d steps (burn-in %d), 2 threads for learning, 1 for acting\n", batch_size,
-              sequence, burn_in);
+  std::printf("batch %d x %d steps (burn-in %d), %d threads for learning, 1 for acting\n", batch_size,
+              sequence, burn_in, threads);
   std::printf("%-8s %9s %10s %12s %12s %8s %11s\n", "input", "params", "update s", "updates/s", "steps/s",
               "bare s", "full/bare");
-  for (auto [h, w] : {std::pair{45, 128}, std::pair{90, 256}}) {
-    ModelConfig model;
+  std::optional<trackgym::TrackGymConfig> run;
+  if (!config_path.empty()) run = trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, {});
+  std::vector<std::pair<int, int>> sizes{{45, 128}, {90, 256}};
+  if (run) sizes = {{run->model.height, run->model.width}};
+  for (auto [h, w] : sizes) {
+    ModelConfig model = run ? run->model : ModelConfig{};
     model.height = h;
     model.width = w;
-    LearningConfig learning;
+    LearningConfig learning = run ? run->learner : LearningConfig{};
     learning.burn_in = burn_in;
-    learning.threads = 2;
+    learning.threads = threads;
+    ApplyAlgorithmPreset(&learning, &model);
     R2d2Learner learner(model, learning);
     const TrainingBatch batch = MakeBatch(model, batch_size, sequence);
     const double full = SecondsPerCall(updates, [&] { learner.Update(batch); });
@@ -73,7 +84,7 @@ int main(int argc, char** argv) {
     // Bare: forward over all observations, a scalar loss, backward, Adam.
     QNetwork net(model);
     torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
-    torch::set_num_threads(2);
+    torch::set_num_threads(threads);
     const double bare = SecondsPerCall(updates, [&] {
       adam.zero_grad();
       const auto q = net->forward(batch.observations, batch.initial_state).first;
@@ -89,7 +100,7 @@ int main(int argc, char** argv) {
     ActingPolicy actor(model, 1);
     NetworkInput one;
     one.depth = torch::rand({1, model.frame_stack, h, w});
-    one.rgb = torch::rand({1, model.frame_stack, 3, h, w});
+    if (model.use_rgb) one.rgb = torch::rand({1, model.frame_stack, 3, h, w});
     one.vector = torch::randn({1, 1, model.vector_dim});
     RecurrentState state = actor.InitialState();
     const double act = SecondsPerCall(200, [&] { state = actor.Act(one, state, 0.0).state; });

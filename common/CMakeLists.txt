@@ -9,6 +9,7 @@ add_library(trackgym_common STATIC
   src/frame_codec.cc
   src/host_port.cc
   src/logging_config.cc
+  src/memory_reuse.cc
   src/message_validation.cc
   src/process_status.cc
   src/status.cc

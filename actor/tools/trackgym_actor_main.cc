@@ -22,6 +22,7 @@
 #include "trackgym/actor/sequence_builder.h"
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/topic_reader.h"
@@ -294,6 +295,7 @@ class ActorApp : public Application {
 
 int main(int argc, char** argv) {
   trackgym::BlockShutdownSignals();
+  trackgym::KeepFreedMemoryForReuse();
   std::string config_path, discovery;
   std::vector<std::string> overrides;
   int actor_id = 0, num_actors = 1;

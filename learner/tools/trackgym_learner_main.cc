@@ -25,6 +25,7 @@
 #include "trackgym/common/application.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/topic_reader.h"
@@ -333,6 +334,7 @@ class LearnerApp : public Application {
 
 int main(int argc, char** argv) {
   trackgym::BlockShutdownSignals();
+  trackgym::KeepFreedMemoryForReuse();
   std::string config_path, run_dir = "runs/learner";
   std::vector<std::string> overrides;
   bool resume = false;

@@ -13,6 +13,7 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/replay/replay_service.h"
@@ -77,6 +78,7 @@ class ReplayApp : public Application {
 
 int main(int argc, char** argv) {
   trackgym::BlockShutdownSignals();
+  trackgym::KeepFreedMemoryForReuse();
   std::string config_path;
   std::vector<std::string> overrides;
   bool restore = false;

@@ -1,0 +1,149 @@
+// Exploration schedules, and that an actor's network input equals the
+// learner's for the same frames (what the actor acted on is what is learned).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "trackgym/actor/epsilon_schedule.h"
+#include "trackgym/actor/frame_history.h"
+#include "trackgym/actor/observation_encoder.h"
+#include "trackgym/actor/sequence_builder.h"
+#include "trackgym/common/message_validation.h"
+#include "trackgym/learner/batch_builder.h"
+
+namespace trackgym::actor {
+namespace {
+
+TEST(EpsilonScheduleTest, ApeXEpsilonsSpanBaseToBaseToThePowerOfOnePlusAlpha) {
+  ActorConfig c;
+  c.epsilon_schedule = "apex";
+  EXPECT_DOUBLE_EQ(EpsilonSchedule(c, 0, 8).Value(0), 0.4);
+  EXPECT_NEAR(EpsilonSchedule(c, 7, 8).Value(0), std::pow(0.4, 8), 1e-12);
+  EXPECT_NEAR(EpsilonSchedule(c, 3, 8).Value(0), std::pow(0.4, 1 + 7.0 * 3 / 7), 1e-12);
+  EXPECT_DOUBLE_EQ(EpsilonSchedule(c, 0, 1).Value(0), 0.4);
+}
+
+TEST(EpsilonScheduleTest, LinearAnnealsThenHolds) {
+  ActorConfig c;
+  c.epsilon_schedule = "linear";
+  c.epsilon_start = 1.0;
+  c.epsilon_end = 0.1;
+  c.epsilon_decay_steps = 100;
+  const EpsilonSchedule e(c, 2, 4);
+  EXPECT_DOUBLE_EQ(e.Value(0), 1.0);
+  EXPECT_NEAR(e.Value(50), 0.55, 1e-12);
+  EXPECT_DOUBLE_EQ(e.Value(100), 0.1);
+  EXPECT_DOUBLE_EQ(e.Value(1000), 0.1);
+}
+
+learner::ModelConfig SmallModel() {
+  learner::ModelConfig m;
+  m.height = 6;
+  m.width = 8;
+  m.conv_channels = {2};
+  m.conv_kernels = {3};
+  m.conv_strides = {1};
+  m.fc_size = 4;
+  m.lstm_size = 3;
+  return m;
+}
+
+sim::Observation RandomObservation(int height, int width, uint32_t seed) {
+  sim::Observation o;
+  o.camera.height = height;
+  o.camera.width = width;
+  uint32_t x = seed * 2654435761u + 1;
+  auto next = [&] { return x = x * 1664525u + 1013904223u; };
+  for (int i = 0; i < height * width; ++i) o.camera.depth.push_back(static_cast<float>(next() % 12000) / 100.0f);
+  for (int i = 0; i < height * width * 3; ++i) o.camera.rgb.push_back(static_cast<uint8_t>(next() >> 24));
+  for (auto& v : o.vector) v = static_cast<float>(next() % 1000) / 10.0f;
+  return o;
+}
+
+TEST(ObservationEncoderTest, DepthIsQuantizedOverMaxDepthAndClipped) {
+  sim::Observation o = RandomObservation(1, 3, 1);
+  o.camera.depth = {0.0f, 50.0f, 250.0f};
+  const EncodedObservation e = ObservationEncoder(100.0, true, 1).Encode(o);
+  EXPECT_EQ(e.depth, (std::vector<uint16_t>{0, 32768, 65535}));
+  EXPECT_EQ(ValidateFrame(e.depth_frame, {}), "");
+  EXPECT_EQ(e.rgb, o.camera.rgb);
+}
+
+TEST(ActorLearnerParityTest, ActorInputEqualsLearnerInputForTheSameSteps) {
+  const learner::ModelConfig model = SmallModel();
+  const ObservationEncoder encoder(100.0, true, 1);
+  SequenceBuilderConfig bc;
+  bc.length = 4;
+  bc.period = 4;
+  bc.history_frames = model.frame_stack - 1;
+  SequenceBuilder builder(bc);
+  FrameHistory history(model);
+  std::vector<learner::NetworkInput> acted;
+  EncodedObservation first = encoder.Encode(RandomObservation(6, 8, 0));
+  history.Reset(first);
+  builder.Begin(9, first, FlatState{std::vector<float>(3, 0.f), std::vector<float>(3, 0.f)});
+  std::vector<msg::Sequence> seqs;
+  for (int t = 0; t < 3; ++t) {
+    acted.push_back(history.Input());
+    builder.Act(std::vector<float>(6, 0.f), 1, 1);
+    EncodedObservation next = encoder.Encode(RandomObservation(6, 8, static_cast<uint32_t>(t + 1)));
+    history.Push(next);
+    auto out = builder.Step(1.0f, t == 2 ? StepEnd::kTerminated : StepEnd::kNone, next,
+                            FlatState{std::vector<float>(3, 0.f), std::vector<float>(3, 0.f)});
+    for (auto& s : out) seqs.push_back(std::move(s));
+  }
+  acted.push_back(history.Input());
+  ASSERT_EQ(seqs.size(), 1u);
+  msg::SampleBatch batch;
+  batch.sequences(seqs);
+  batch.importance_weights({1.0});
+  learner::TrainingBatch tb;
+  ASSERT_TRUE(learner::BuildTrainingBatch(batch, model, 4, &tb).ok());
+  const int64_t k = model.frame_stack;
+  for (int64_t t = 0; t < 4; ++t) {
+    // Observation t of the batch stacks frames t .. t + K − 1.
+    EXPECT_TRUE(torch::equal(tb.observations.depth[0].narrow(0, t, k), acted[t].depth[0])) << t;
+    EXPECT_TRUE(torch::equal(tb.observations.rgb[0].narrow(0, t, k), acted[t].rgb[0])) << t;
+    EXPECT_TRUE(torch::equal(tb.observations.vector[0][t], acted[t].vector[0][0])) << t;
+  }
+  // Three real steps, one padded: mask 0, discount 0, end 1 there.
+  EXPECT_TRUE(torch::equal(tb.mask[0], torch::tensor({1.f, 1.f, 1.f, 0.f})));
+  EXPECT_TRUE(torch::equal(tb.discounts[0], torch::tensor({1.f, 1.f, 0.f, 0.f})));
+  EXPECT_TRUE(torch::equal(tb.ends[0], torch::tensor({0.f, 0.f, 1.f, 1.f})));
+  EXPECT_EQ(tb.initial_state.h.sizes(), (torch::IntArrayRef{1, 3}));
+}
+
+TEST(BatchBuilderTest, SequencesThatDoNotFitTheModelAreRefusedWithTheReason) {
+  const learner::ModelConfig model = SmallModel();
+  const ObservationEncoder encoder(100.0, true, 1);
+  SequenceBuilderConfig bc;
+  bc.length = 2;
+  bc.period = 2;
+  bc.history_frames = 1;  // the model stacks 4 frames: needs 3
+  SequenceBuilder builder(bc);
+  builder.Begin(1, encoder.Encode(RandomObservation(6, 8, 0)), {});
+  builder.Act(std::vector<float>(6, 0.f), 0, 1);
+  auto seqs = builder.Step(0.f, StepEnd::kTerminated, encoder.Encode(RandomObservation(6, 8, 1)), {});
+  msg::SampleBatch batch;
+  batch.sequences(seqs);
+  batch.importance_weights({1.0});
+  learner::TrainingBatch tb;
+  Status s = learner::BuildTrainingBatch(batch, model, 2, &tb);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("history frames"), std::string::npos) << s.message();
+  learner::ModelConfig wider = model;
+  wider.width = 10;
+  bc.history_frames = 3;
+  SequenceBuilder b2(bc);
+  b2.Begin(1, encoder.Encode(RandomObservation(6, 8, 0)), {});
+  b2.Act(std::vector<float>(6, 0.f), 0, 1);
+  batch.sequences(b2.Step(0.f, StepEnd::kTerminated, encoder.Encode(RandomObservation(6, 8, 1)), {}));
+  s = learner::BuildTrainingBatch(batch, wider, 2, &tb);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("does not fit"), std::string::npos) << s.message();
+  s = learner::BuildTrainingBatch(batch, model, 1, &tb);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);  // more steps than the configured length
+}
+
+}  // namespace
+}  // namespace trackgym::actor
