@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# The main job on this machine: installs what is missing, builds, runs.
-#
-# Until the training cluster (`trackgym train`) lands, the most useful thing
-# that exists is the simulator with the scripted pursuit policy: 20 episodes
-# of the basic scene with their success rate, one video per episode (RGB |
-# depth with distance, reward and action overlaid) under runs/sim-<time>/.
-# Arguments go to trackgym-sim (see --help), e.g.
-#   deploy/run.sh --config configs/complex.yaml --episodes 50
+# The main job on this machine: installs what is missing and builds
+# (deploy/build.sh), then trains
+# a drone on the basic scene with a local cluster (replay server, learner,
+# actors) for 60 minutes, then evaluates the final checkpoint over 100
+# episodes. Arguments go to `trackgym train` (see --help), e.g.
+#   deploy/run.sh --duration 20m --actors 3
+#   deploy/run.sh --config configs/complex.yaml --duration 2h
+# The run directory (runs/train-<date>-<time>/) holds the config, logs,
+# metrics, checkpoints and the learning curves reward.png and success.png.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${TRACKGYM_BUILD_DIR:-$root/build}"
 
 bash "$root/deploy/build.sh"
-out="$root/runs/sim-$(date +%Y%m%d-%H%M%S)"
-"$build/actor/trackgym-sim" --config "$root/configs/basic.yaml" --episodes 20 \
-  --out "$out" --video "$@"
-echo "videos: $out/episode_*/episode.avi"
+cd "$root"
+run_dir="runs/train-$(date +%Y%m%d-%H%M%S)"
+"$build/launcher/trackgym" train --config configs/basic.yaml --duration 60m --run-dir "$run_dir" "$@"
+"$build/launcher/trackgym" eval --checkpoint "$run_dir" --episodes 100

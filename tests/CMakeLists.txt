@@ -49,6 +49,7 @@ gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIE
 
 # Learning-core tests (real LibTorch).
 add_executable(learner_tests
+  learner/curriculum_tracker_test.cc
   learner/learner_test.cc
   learner/memory_task_test.cc
   learner/network_test.cc
@@ -80,3 +81,30 @@ add_executable(actor_tests actor/actor_parts_test.cc actor/sequence_builder_test
 target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor GTest::gtest_main)
 trackgym_strict_warnings(actor_tests)
 gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
+
+# The launcher's parts (processes, plots, shared-memory cleanup; no DDS).
+add_executable(launcher_tests launcher/launcher_parts_test.cc)
+target_link_libraries(launcher_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
+trackgym_strict_warnings(launcher_tests)
+gtest_discover_tests(launcher_tests TEST_PREFIX "launcher." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# `trackgym train / eval` end to end: every process real, over Fast DDS.
+add_executable(cluster_tests dds/cluster_test.cc)
+target_compile_definitions(cluster_tests PRIVATE
+  TRACKGYM_PATH="$<TARGET_FILE:trackgym>" TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cluster_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
+add_dependencies(cluster_tests trackgym)
+trackgym_strict_warnings(cluster_tests)
+gtest_discover_tests(cluster_tests TEST_PREFIX "cluster." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Replay + learner and an actor in two network namespaces (root only; skips otherwise).
+find_program(IP_PROGRAM ip PATHS /usr/sbin /sbin /usr/bin /bin REQUIRED)
+add_executable(netns_tests dds/netns_test.cc)
+target_compile_definitions(netns_tests PRIVATE
+  TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IP_PATH="${IP_PROGRAM}"
+  DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER}" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
+  LEARNER_PATH="$<TARGET_FILE:trackgym-learner>" ACTOR_PATH="$<TARGET_FILE:trackgym-actor>")
+target_link_libraries(netns_tests PRIVATE trackgym_test_support GTest::gtest_main)
+add_dependencies(netns_tests trackgym-replay trackgym-learner trackgym-actor)
+trackgym_strict_warnings(netns_tests)
+gtest_discover_tests(netns_tests TEST_PREFIX "netns." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

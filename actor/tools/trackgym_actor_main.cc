@@ -91,7 +91,8 @@ class ActorApp : public Application {
     }
     PublishStatus();
     (void)experience_.WaitForAcknowledgments(5s);
-    spdlog::info("{}: {} episodes, {} env steps, {} sequences", instance_, episodes_, env_steps_, sequences_);
+    spdlog::info("{}: {} episodes, {} env steps, {} sequences, weights version {} ({} applied)", instance_, episodes_,
+                 env_steps_, sequences_, weights_version_, weights_applied_);
     return 0;
   }
 
@@ -137,6 +138,7 @@ class ActorApp : public Application {
     if (!newest || newest->version() <= weights_version_) return false;
     const uint64_t version = newest->version();
     const uint64_t published_ns = newest->publish_time_ns();
+    const uint64_t newest_step = newest->learner_step();
     if (Status s = policy_.LoadWeights(learner::FromWeightsMessage(std::move(*newest))); !s.ok()) {
       spdlog::error("{}: refused weights version {}: {}", instance_, version, s.ToString());
       return false;
@@ -145,6 +147,9 @@ class ActorApp : public Application {
     weights_version_ = version;
     ++weights_applied_;
     weights_latency_ms_ = static_cast<double>(learner::SystemTimeNs() - published_ns) / 1e6;
+    if (weights_applied_ == 1) {
+      spdlog::info("{}: acting with weights version {} from update {}", instance_, version, newest_step);
+    }
     spdlog::debug("{}: applied weights version {} ({:.1f} ms after publishing)", instance_, version,
                   weights_latency_ms_);
     return true;
@@ -162,8 +167,8 @@ class ActorApp : public Application {
 
   // False when publishing stopped for good (shutdown).
   bool Publish(std::vector<msg::Sequence>&& sequences) {
+    const auto start = Clock::now();
     for (auto& s : sequences) {
-      const auto start = Clock::now();
       while (true) {
         const Status status = experience_.Write(s, 1000ms);
         if (status.ok()) break;
@@ -173,9 +178,9 @@ class ActorApp : public Application {
           return false;
         }
       }
-      blocked_s_ += Seconds(Clock::now() - start);
       ++sequences_;
     }
+    blocked_s_ += Seconds(Clock::now() - start);
     return true;
   }
 

@@ -1,4 +1,4 @@
-// trackgym-sim: runs episodes of the environment with a random or a scripted
+// trackgym-sim: runs episodes of the environment with a random, a constant-forward or a scripted
 // pursuit policy, prints each episode's outcome and the success rate, and can
 // write PNG frames and a video (RGB | depth, with distance, reward and action
 // overlaid) for a person to look at.
@@ -72,6 +72,7 @@ class SimApp : public Application {
 
   int ChooseAction() {
     if (options_.policy == "random") return static_cast<int>(rng_() % kNumActions);
+    if (options_.policy == "forward") return static_cast<int>(Action::kForward);
     return ScriptedPursuitAction(env_);
   }
 
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
   cli.add_option("--config", o.config_path, "run config YAML (default: built-in defaults)");
   cli.add_option("--set", o.overrides, "override a config key: --set env.scene.kind=complex")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cli.add_option("--policy", o.policy)->check(CLI::IsMember({"scripted", "random"}));
+  cli.add_option("--policy", o.policy)->check(CLI::IsMember({"scripted", "random", "forward"}));
   cli.add_option("--episodes", o.episodes)->check(CLI::PositiveNumber);
   cli.add_option("--seed", o.seed, "seed of the first episode (then +1 per episode)");
   cli.add_option("--level", level, "curriculum level");

@@ -43,6 +43,35 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
+    <!-- Experience from actors: the same, with few samples in flight per
+         actor and frequent heartbeats. While the replay server's rate
+         limiter holds inserts back, its reader history fills and refuses
+         samples; the writer re-sends what is unacknowledged, so a deep
+         writer history turns back-pressure into a retransmission storm
+         (measured: a third of a core per actor, as much in the server). -->
+    <data_writer profile_name="experience_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>16</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
     <data_reader profile_name="stream_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>

@@ -27,7 +27,7 @@ ProcessSupervisor::ProcessSupervisor(std::chrono::milliseconds restart_delay) : 
 ProcessSupervisor::~ProcessSupervisor() {
   for (Child& c : children_) {
     if (c.pid > 0) {
-      ::kill(c.pid, SIGKILL);
+      ::kill(-c.pid, SIGKILL);
       ::waitpid(c.pid, nullptr, 0);
     }
   }
@@ -107,7 +107,7 @@ void ProcessSupervisor::Stop(const std::vector<std::string>& names, std::chrono:
     c->awaiting_restart = false;
     c->spec.restart = false;
     if (c->pid > 0) {
-      ::kill(c->pid, SIGTERM);
+      ::kill(-c->pid, SIGTERM);  // its whole process group
       stopping.push_back(c);
     }
   }
@@ -120,7 +120,7 @@ void ProcessSupervisor::Stop(const std::vector<std::string>& names, std::chrono:
         break;
       }
       if (std::chrono::steady_clock::now() >= deadline) {
-        ::kill(c->pid, SIGKILL);
+        ::kill(-c->pid, SIGKILL);
         ::waitpid(c->pid, nullptr, 0);
         c->pid = -1;
         break;

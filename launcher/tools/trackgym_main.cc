@@ -96,7 +96,7 @@ std::string TimestampedRunDir() {
 struct TrainOptions {
   std::string config_path = "configs/basic.yaml";
   std::vector<std::string> overrides;
-  int actors = 0;  // 0: one per core beyond the learner's, at least 1
+  int actors = 0;  // 0: one per core (the rate limiter keeps them from starving the learner)
   std::string duration = "60m";
   std::string run_dir;
   std::string resume;
@@ -121,7 +121,7 @@ class TrainApp : public Application {
     }
     if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    actors_ = options.actors > 0 ? options.actors : std::max(1, cores - 1);
+    actors_ = options.actors > 0 ? options.actors : cores;
     fs::create_directories(run_dir_ + "/logs");
     config_path_ = run_dir_ + "/config.yaml";
     WriteFileAtomically(config_path_, ConfigToYaml(config_));
@@ -389,12 +389,18 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   TrainOptions train;
   CLI::App* train_cmd = cli.add_subcommand("train", "run a local training cluster: replay server, learner, actors");
-  train_cmd->add_option("--config", train.config_path, "run config YAML")->capture_default_str();
+  // A later --config / --duration / --run-dir wins, so wrappers (deploy/run.sh) can set defaults.
+  train_cmd->add_option("--config", train.config_path, "run config YAML")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   train_cmd->add_option("--set", train.overrides, "override a config key, e.g. --set learner.learning_rate=3e-4");
-  train_cmd->add_option("--actors", train.actors, "actor processes (default: cores - 1, at least 1)")
+  train_cmd->add_option("--actors", train.actors, "actor processes (default: one per core)")
       ->check(CLI::Range(1, 256));
-  train_cmd->add_option("--duration", train.duration, "wall-clock time: 90s, 30m, 1h30m")->capture_default_str();
-  train_cmd->add_option("--run-dir", train.run_dir, "run directory (default: runs/train-<date>-<time>)");
+  train_cmd->add_option("--duration", train.duration, "wall-clock time: 90s, 30m, 1h30m")
+      ->capture_default_str()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  train_cmd->add_option("--run-dir", train.run_dir, "run directory (default: runs/train-<date>-<time>)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   train_cmd->add_option("--resume", train.resume, "continue the run in this directory from its checkpoints");
   cli.add_subcommand("play", "re-publish a logged experience stream (trackgym-play; see trackgym play --help)");
   EvalOptions eval;

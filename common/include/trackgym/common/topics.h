@@ -37,7 +37,7 @@ struct MessageTraits<msg::ProcessStatus> { using PubSubType = msg::ProcessStatus
 
 namespace topics {
 // Loss-free bounded streams: RELIABLE, KEEP_ALL, bounded resources → back-pressure.
-inline constexpr TopicSpec kExperience{"trackgym/experience", "stream_writer", "stream_reader"};
+inline constexpr TopicSpec kExperience{"trackgym/experience", "experience_writer", "stream_reader"};
 inline constexpr TopicSpec kEpisodeResults{"trackgym/episode_results", "stream_writer",
                                            "stream_reader"};
 // Latest value for late joiners: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1.

@@ -39,8 +39,8 @@ class ProcessSupervisor {
   void Start(const ChildSpec& spec);
   // Reaps exited children; restarts those due. Returns what exited.
   std::vector<ChildExit> Poll();
-  // SIGTERM to the named children, then waits up to `timeout` for them, then
-  // SIGKILLs what is left. Names with no running child are ignored.
+  // SIGTERM to the named children's process groups, then waits up to
+  // `timeout` for them, then SIGKILLs what is left. Names with no running child are ignored.
   void Stop(const std::vector<std::string>& names, std::chrono::milliseconds timeout);
 
   bool running(const std::string& name) const;

@@ -1,0 +1,178 @@
+// `trackgym train` as users run it, on a tiny network: replay server, learner
+// and two actors as real processes over Fast DDS. Sequences flow, the
+// learner's updates reach the actors as new weights versions, priorities come
+// back to the replay server, an actor killed with SIGKILL is restarted while
+// training goes on, Ctrl-C stops everything and leaves no process and no
+// shared-memory file behind; then the run resumes from its checkpoints and a
+// checkpoint evaluates.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "child_process.h"
+#include "log_guard.h"
+#include "test_domains.h"
+#include "trackgym/common/message_validation.h"
+#include "trackgym/common/poll_until.h"
+#include "trackgym/common/process_status.h"
+#include "trackgym/common/topic_reader.h"
+#include "trackgym/launcher/shm_janitor.h"
+
+namespace trackgym::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::map<std::string, pid_t> ReadProcesses(const std::string& path) {
+  std::map<std::string, pid_t> out;
+  std::ifstream in(path);
+  std::string name;
+  pid_t pid;
+  while (in >> name >> pid) out[name] = pid;
+  return out;
+}
+
+bool Alive(pid_t pid) { return ::kill(pid, 0) == 0; }
+
+// The launcher with its output in `log`; `exec` keeps its pid.
+std::unique_ptr<ChildProcess> Launch(const std::string& args, const std::string& log) {
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{"/bin/sh", "-c", std::string("exec ") + TRACKGYM_PATH + " " + args + " > " + log + " 2>&1"});
+}
+
+double LastMetric(const std::string& metrics_path, const std::string& name) {
+  std::ifstream in(metrics_path);
+  double value = -1;
+  for (std::string line; std::getline(in, line);) {
+    const size_t at = line.find("\"" + name + "\":");
+    if (at != std::string::npos) value = std::stod(line.substr(at + name.size() + 3));
+  }
+  return value;
+}
+
+class ClusterTest : public TrackGymTest {};
+
+TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
+  TempDir tmp;
+  const std::string run = tmp.path() + "/run";
+  const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+  const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kCluster);
+  const auto shm_before = launcher::FastDdsShmFiles();
+
+  // This test listens over UDP only, so that any file in /dev/shm is the cluster's.
+  TransportConfig transport;
+  transport.domain_id = domains::kCluster;
+  transport.shared_memory = false;
+  auto participant = std::make_shared<DdsParticipant>(transport, "cluster-test");
+  TopicReader<msg::ProcessStatus> status(participant, topics::kStatus,
+                                         [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
+
+  auto train = Launch("train --config " + config + " " + domain + " --actors 2 --duration 240s --run-dir " + run,
+                      tmp.path() + "/train.out");
+  std::map<std::string, msg::ProcessStatus> latest;
+  auto await = [&](auto&& done, std::chrono::seconds timeout) {
+    return PollUntil([&] {
+      msg::ProcessStatus s;
+      while (status.Take(0ms, &s).ok()) latest[s.instance()] = s;
+      return done();
+    }, timeout);
+  };
+  auto counter = [&](const std::string& instance, const std::string& name) {
+    auto it = latest.find(instance);
+    return it == latest.end() ? -1.0 : CounterValue(it->second, name, -1);
+  };
+
+  // Sequences flow into the replay server, the learner trains, new weights
+  // reach both actors, priorities come back.
+  ASSERT_TRUE(await([&] {
+    return counter("learner", "updates") >= 10 && counter("actor-0", "weights_version") > 1 &&
+           counter("actor-1", "weights_version") > 1 && counter("actor-0", "sequences") > 0;
+  }, 120s)) << Slurp(tmp.path() + "/train.out");
+  std::string replay_instance;
+  ASSERT_TRUE(await([&] {
+    for (const auto& [instance, s] : latest) {
+      if (s.role() == "replay" && CounterValue(s, "priority_updates") > 0 && CounterValue(s, "inserts") > 0) {
+        replay_instance = instance;
+        return true;
+      }
+    }
+    return false;
+  }, 30s));
+  EXPECT_EQ(counter(replay_instance, "rejected_sequences"), 0);
+  EXPECT_EQ(counter("learner", "bad_batches"), 0);
+
+  // SIGKILL an actor: the launcher restarts it and training goes on.
+  const auto before_kill = ReadProcesses(run + "/processes");
+  ASSERT_EQ(before_kill.size(), 4u) << Slurp(run + "/processes");
+  const pid_t killed = before_kill.at("actor-0");
+  ASSERT_EQ(::kill(killed, SIGKILL), 0);
+  const double updates_at_kill = counter("learner", "updates");
+  ASSERT_TRUE(await([&] {
+    const auto now = ReadProcesses(run + "/processes");
+    return now.count("actor-0") && now.at("actor-0") != killed && latest.count("actor-0") &&
+           static_cast<pid_t>(latest.at("actor-0").pid()) == now.at("actor-0") &&
+           counter("actor-0", "env_steps") > 0 && counter("learner", "updates") > updates_at_kill + 5;
+  }, 90s)) << Slurp(tmp.path() + "/train.out");
+  const auto all = ReadProcesses(run + "/processes");
+
+  // Ctrl-C: everything stops in order, exit 0, nothing left behind.
+  train->Signal(SIGINT);
+  const auto code = train->Wait(180s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << Slurp(tmp.path() + "/train.out");
+  for (const auto& [name, pid] : all) EXPECT_FALSE(Alive(pid)) << name;
+  EXPECT_FALSE(Alive(killed));
+  EXPECT_EQ(launcher::FastDdsShmFiles(), shm_before);
+  const std::string out = Slurp(tmp.path() + "/train.out");
+  EXPECT_NE(out.find("actor-0 exited with code 137; restarting it"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 actor restarts"), std::string::npos) << out;
+  for (const char* file : {"config.yaml", "metrics.jsonl", "episodes.csv", "reward.png", "success.png",
+                           "logs/learner.log", "logs/replay.log", "logs/actor-1.log"}) {
+    EXPECT_TRUE(fs::exists(run + "/" + file)) << file;
+  }
+  EXPECT_FALSE(fs::exists(run + "/processes"));
+  const double updates = LastMetric(run + "/metrics.jsonl", "updates");
+  EXPECT_GT(updates, 10);
+  ASSERT_TRUE(fs::exists(run + "/checkpoints"));
+  EXPECT_FALSE(fs::is_empty(run + "/checkpoints"));
+  EXPECT_FALSE(fs::is_empty(run + "/replay_checkpoints"));
+
+  // --resume continues from the checkpoints, not from scratch.
+  auto resumed = Launch("train --resume " + run + " " + domain + " --actors 1 --duration 40s",
+                        tmp.path() + "/resume.out");
+  const auto resumed_code = resumed->Wait(180s);
+  ASSERT_TRUE(resumed_code.has_value());
+  EXPECT_EQ(*resumed_code, 0) << Slurp(tmp.path() + "/resume.out");
+  const std::string learner_log = Slurp(run + "/logs/learner.log");
+  EXPECT_NE(learner_log.find("resumed from " + run + "/checkpoints/checkpoint-"), std::string::npos) << learner_log;
+  EXPECT_NE(Slurp(run + "/logs/replay.log").find("restored"), std::string::npos);
+  EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
+  EXPECT_EQ(launcher::FastDdsShmFiles(), shm_before);
+
+  // eval prints the Table I row for the newest checkpoint.
+  auto eval = Launch("eval --checkpoint " + run + " --episodes 3 --record " + tmp.path() + "/videos",
+                     tmp.path() + "/eval.out");
+  const auto eval_code = eval->Wait(120s);
+  ASSERT_TRUE(eval_code.has_value());
+  const std::string table = Slurp(tmp.path() + "/eval.out");
+  EXPECT_EQ(*eval_code, 0) << table;
+  EXPECT_NE(table.find("| algorithm | success % | mean interception steps | mean reward |"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| double_dueling | "), std::string::npos) << table;
+  EXPECT_TRUE(fs::exists(tmp.path() + "/videos/episode_0/episode.avi"));
+}
+
+}  // namespace
+}  // namespace trackgym::testing

@@ -1,0 +1,131 @@
+// The launcher's parts without DDS: supervising processes (restart, ordered
+// stop with escalation), learning-curve plots, orphaned shared-memory files.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "child_process.h"
+#include "trackgym/common/poll_until.h"
+#include "trackgym/launcher/learning_curves.h"
+#include "trackgym/launcher/process_supervisor.h"
+#include "trackgym/launcher/shm_janitor.h"
+
+namespace trackgym::launcher {
+namespace {
+
+using namespace std::chrono_literals;
+using trackgym::testing::TempDir;
+
+bool Alive(pid_t pid) { return ::kill(pid, 0) == 0; }
+
+TEST(ProcessSupervisorTest, RestartsAChildMarkedRestartAfterItIsKilled) {
+  TempDir dir;
+  ProcessSupervisor supervisor(50ms);
+  supervisor.Start({"sleeper", {"/bin/sleep", "30"}, dir.path() + "/sleeper.log", true});
+  supervisor.Start({"once", {"/bin/sh", "-c", "exit 3"}, dir.path() + "/once.log", false});
+  const pid_t first = supervisor.pid("sleeper");
+  ASSERT_GT(first, 0);
+  ::kill(first, SIGKILL);
+  std::vector<ChildExit> exits;
+  ASSERT_TRUE(PollUntil([&] {
+    for (auto& e : supervisor.Poll()) exits.push_back(e);
+    return supervisor.running("sleeper") && supervisor.pid("sleeper") != first && exits.size() == 2;
+  }, 5s));
+  EXPECT_EQ(supervisor.restarts(), 1);
+  for (const auto& e : exits) {
+    if (e.name == "sleeper") {
+      EXPECT_EQ(e.code, 128 + SIGKILL);
+      EXPECT_TRUE(e.restarted);
+    } else {
+      EXPECT_EQ(e.name, "once");
+      EXPECT_EQ(e.code, 3);
+      EXPECT_FALSE(e.restarted);
+    }
+  }
+  EXPECT_NE(supervisor.Table().find("sleeper " + std::to_string(supervisor.pid("sleeper"))), std::string::npos);
+}
+
+TEST(ProcessSupervisorTest, StopSendsSigtermAndKillsWhatIgnoresItAfterTheTimeout) {
+  TempDir dir;
+  ProcessSupervisor supervisor;
+  supervisor.Start({"polite", {"/bin/sleep", "30"}, dir.path() + "/polite.log", true});
+  supervisor.Start({"stubborn", {"/bin/sh", "-c", "trap '' TERM; echo ready; sleep 30 & wait"},
+                    dir.path() + "/stubborn.log", false});
+  const pid_t polite = supervisor.pid("polite"), stubborn = supervisor.pid("stubborn");
+  ASSERT_TRUE(PollUntil([&] {
+    std::ifstream log(dir.path() + "/stubborn.log");
+    std::string line;
+    return std::getline(log, line) && line == "ready";
+  }, 5s));
+  const auto start = std::chrono::steady_clock::now();
+  supervisor.Stop({"polite", "stubborn"}, 500ms);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 3s);
+  EXPECT_FALSE(Alive(polite));
+  EXPECT_FALSE(Alive(stubborn));
+  EXPECT_FALSE(supervisor.running("polite"));
+  std::this_thread::sleep_for(100ms);
+  EXPECT_TRUE(supervisor.Poll().empty());  // a stopped child is not restarted
+  EXPECT_FALSE(supervisor.running("polite"));
+}
+
+TEST(LearningCurvesTest, MovingAverageUsesTheLastWindowValues) {
+  EXPECT_EQ(MovingAverage({1, 2, 3, 4, 5}, 2), (std::vector<double>{1, 1.5, 2.5, 3.5, 4.5}));
+  EXPECT_EQ(MovingAverage({4}, 100), (std::vector<double>{4}));
+}
+
+TEST(LearningCurvesTest, ReadsEpisodesSkippingMalformedLinesAndPlotsBothCurves) {
+  TempDir dir;
+  {
+    std::ofstream csv(dir.path() + "/episodes.csv");
+    csv << "time_s,actor,episode_id,return,steps,success,termination,curriculum_level,weights_version\n";
+    for (int i = 0; i < 300; ++i) {
+      csv << i * 0.5 << ",0," << i << ',' << (i % 3 == 0 ? 100.0 : -120.0 + i) << ",12," << (i % 3 == 0)
+          << ",intercepted,0,5\n";
+    }
+    csv << "garbage line\n1,2,3,not-a-number,5,1,x,0,1\n";
+  }
+  std::vector<EpisodeRow> rows;
+  int skipped = 0;
+  ASSERT_TRUE(ReadEpisodes(dir.path() + "/episodes.csv", &rows, &skipped).ok());
+  EXPECT_EQ(rows.size(), 300u);
+  EXPECT_EQ(skipped, 2);
+  EXPECT_TRUE(rows[0].success);
+  EXPECT_DOUBLE_EQ(rows[1].episode_return, -119.0);
+  ASSERT_TRUE(PlotLearningCurves(rows, dir.path()).ok());
+  for (const char* name : {"reward.png", "success.png"}) {
+    const cv::Mat img = cv::imread(dir.path() + "/" + name);
+    ASSERT_FALSE(img.empty()) << name;
+    EXPECT_EQ(img.cols, 900);
+    EXPECT_EQ(img.rows, 500);
+  }
+  EXPECT_FALSE(PlotLearningCurves({}, dir.path()).ok());
+  EXPECT_EQ(ReadEpisodes(dir.path() + "/missing.csv", &rows).code(), StatusCode::kNotFound);
+}
+
+TEST(ShmJanitorTest, RemovesOnlyNewFilesThatNoProcessHoldsOpen) {
+  TempDir dir;
+  auto touch = [&](const std::string& name) { std::ofstream(dir.path() + "/" + name) << "x"; };
+  touch("fastrtps_old");
+  touch("unrelated");
+  const auto before = FastDdsShmFiles(dir.path());
+  EXPECT_EQ(before, (std::set<std::string>{"fastrtps_old"}));
+  touch("fastrtps_orphan");
+  touch("fastrtps_port7413");
+  touch("fastrtps_in_use");
+  const int held = ::open((dir.path() + "/fastrtps_in_use").c_str(), O_RDONLY);
+  ASSERT_GE(held, 0);
+  EXPECT_EQ(RemoveOrphanedShm(before, dir.path()), 2);
+  ::close(held);
+  EXPECT_EQ(FastDdsShmFiles(dir.path()), (std::set<std::string>{"fastrtps_old", "fastrtps_in_use"}));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() + "/unrelated"));
+}
+
+}  // namespace
+}  // namespace trackgym::launcher
