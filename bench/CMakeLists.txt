@@ -21,3 +21,7 @@ target_compile_definitions(replay_ingest PRIVATE
 target_link_libraries(replay_ingest PRIVATE trackgym_test_support CLI11::CLI11)
 add_dependencies(replay_ingest dds_throughput trackgym-replay)
 trackgym_strict_warnings(replay_ingest)
+
+add_executable(actor_steps actor_steps.cc)
+target_link_libraries(actor_steps PRIVATE trackgym_actor trackgym_config CLI11::CLI11)
+trackgym_strict_warnings(actor_steps)

@@ -27,6 +27,7 @@ ClusterTotals ClusterProgress::Totals(double now_s) const {
       t.env_steps_per_s += CounterValue(s, "env_steps_per_s");
       const double v = CounterValue(s, "weights_version");
       t.min_actor_weights_version = first_actor ? v : std::min(t.min_actor_weights_version, v);
+      t.max_weights_latency_ms = std::max(t.max_weights_latency_ms, CounterValue(s, "weights_latency_ms"));
       first_actor = false;
     } else if (s.role() == "learner") {
       t.episodes = CounterValue(s, "episodes");
@@ -61,10 +62,11 @@ std::string ClusterProgress::Line(double elapsed_s, double duration_s, int resta
   char buf[320];
   std::snprintf(buf, sizeof(buf),
                 "%s / %s  episodes %.0f  success %.0f%% (level %.0f)  env %.0f steps/s (%d actors)  "
-                "%.2f upd/s  wait %.0f%%  replay %.0f  weights v%.0f  restarts %d",
+                "%.2f upd/s  wait %.0f%%  replay %.0f  weights v%.0f (actors %.0f behind)  restarts %d",
                 FormatClock(elapsed_s).c_str(), FormatClock(duration_s).c_str(), t.episodes, 100 * t.success_rate,
                 t.curriculum_level, t.env_steps_per_s, t.actors, t.updates_per_s, 100 * t.data_wait_fraction,
-                t.replay_items, t.weights_version, restarts);
+                t.replay_items, t.weights_version,
+                t.actors > 0 ? std::max(0.0, t.weights_version - t.min_actor_weights_version) : 0.0, restarts);
   return buf;
 }
 

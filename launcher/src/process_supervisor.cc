@@ -62,6 +62,8 @@ pid_t ProcessSupervisor::Spawn(const ChildSpec& spec) {
     ::_exit(127);
   }
   ::close(log);
+  // Also here, so that a signal to the group right after fork() cannot miss it.
+  ::setpgid(pid, pid);
   return pid;
 }
 

@@ -18,6 +18,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -173,6 +174,10 @@ class TrainApp : public Application {
       msg::ProcessStatus s;
       while (status_->Take(0ms, &s).ok()) {
         progress_.Observe(s, Now());
+        if (s.role() == "actor") {
+          const ClusterTotals t = progress_.Totals(Now());
+          latency_samples_ms_.push_back(t.max_weights_latency_ms);
+        }
         if (s.role() == "learner" && CounterValue(s, "updates") > 0) {
           wait_fraction_sum_ += CounterValue(s, "data_wait_fraction");
           ++wait_fraction_samples_;
@@ -232,6 +237,13 @@ class TrainApp : public Application {
         elapsed, t.env_steps, t.env_steps / std::max(elapsed, 1.0), t.updates, t.updates / std::max(elapsed, 1.0),
         wait_fraction_samples_ ? 100 * wait_fraction_sum_ / wait_fraction_samples_ : 0.0, t.episodes,
         100 * t.success_rate, t.curriculum_level, supervisor_.restarts());
+    if (!latency_samples_ms_.empty()) {
+      std::vector<double> sorted = latency_samples_ms_;
+      std::sort(sorted.begin(), sorted.end());
+      std::printf("weights broadcast, publish to the slowest actor applying it: median %.1f ms, "
+                  "weights_latency_ms_max %.1f\n",
+                  sorted[sorted.size() / 2], sorted.back());
+    }
     std::vector<EpisodeRow> rows;
     if (ReadEpisodes(run_dir_ + "/episodes.csv", &rows).ok() && !rows.empty()) {
       if (Status s = PlotLearningCurves(rows, run_dir_); !s.ok()) {
@@ -254,6 +266,7 @@ class TrainApp : public Application {
   ClusterProgress progress_;
   StopToken stop_;
   Clock::time_point start_;
+  std::vector<double> latency_samples_ms_;
   double wait_fraction_sum_ = 0;
   int wait_fraction_samples_ = 0;
 };

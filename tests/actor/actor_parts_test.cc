@@ -137,12 +137,18 @@ TEST(BatchBuilderTest, SequencesThatDoNotFitTheModelAreRefusedWithTheReason) {
   SequenceBuilder b2(bc);
   b2.Begin(1, encoder.Encode(RandomObservation(6, 8, 0)), {});
   b2.Act(std::vector<float>(6, 0.f), 0, 1);
-  batch.sequences(b2.Step(0.f, StepEnd::kTerminated, encoder.Encode(RandomObservation(6, 8, 1)), {}));
+  b2.Step(0.f, StepEnd::kNone, encoder.Encode(RandomObservation(6, 8, 1)), {});
+  b2.Act(std::vector<float>(6, 0.f), 0, 1);
+  batch.sequences(b2.Step(0.f, StepEnd::kTerminated, encoder.Encode(RandomObservation(6, 8, 2)), {}));
+  ASSERT_EQ(batch.sequences().size(), 1u);
+  ASSERT_EQ(batch.sequences()[0].num_steps(), 2u);
   s = learner::BuildTrainingBatch(batch, wider, 2, &tb);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("does not fit"), std::string::npos) << s.message();
   s = learner::BuildTrainingBatch(batch, model, 1, &tb);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);  // more steps than the configured length
+  EXPECT_NE(s.message().find("more than the configured"), std::string::npos) << s.message();
+  EXPECT_TRUE(learner::BuildTrainingBatch(batch, model, 2, &tb).ok());
 }
 
 }  // namespace

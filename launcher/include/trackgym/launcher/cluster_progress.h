@@ -21,6 +21,7 @@ struct ClusterTotals {
   double data_wait_fraction = 0;
   double weights_version = 0;
   double min_actor_weights_version = 0;
+  double max_weights_latency_ms = 0;  // publish → applied, the slowest actor's last version
   double replay_items = 0;
   double priority_updates = 0;
   int actors = 0;               // actors heard from within the last 5 s
