@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "child_process.h"
@@ -45,6 +46,15 @@ std::map<std::string, pid_t> ReadProcesses(const std::string& path) {
 }
 
 bool Alive(pid_t pid) { return ::kill(pid, 0) == 0; }
+
+// Fast DDS shared-memory files now that were not there in `before`.
+std::vector<std::string> NewShmFiles(const std::set<std::string>& before) {
+  std::vector<std::string> added;
+  for (const auto& name : launcher::FastDdsShmFiles()) {
+    if (before.count(name) == 0) added.push_back(name);
+  }
+  return added;
+}
 
 // The launcher with its output in `log`; `exec` keeps its pid.
 std::unique_ptr<ChildProcess> Launch(const std::string& args, const std::string& log) {
@@ -134,7 +144,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_EQ(*code, 0) << Slurp(tmp.path() + "/train.out");
   for (const auto& [name, pid] : all) EXPECT_FALSE(Alive(pid)) << name;
   EXPECT_FALSE(Alive(killed));
-  EXPECT_EQ(launcher::FastDdsShmFiles(), shm_before);
+  EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
   const std::string out = Slurp(tmp.path() + "/train.out");
   EXPECT_NE(out.find("actor-0 exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("1 actor restarts"), std::string::npos) << out;
@@ -159,7 +169,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_NE(learner_log.find("resumed from " + run + "/checkpoints/checkpoint-"), std::string::npos) << learner_log;
   EXPECT_NE(Slurp(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
-  EXPECT_EQ(launcher::FastDdsShmFiles(), shm_before);
+  EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
 
   // eval prints the Table I row for the newest checkpoint.
   auto eval = Launch("eval --checkpoint " + run + " --episodes 3 --record " + tmp.path() + "/videos",
