@@ -126,7 +126,11 @@ class TrainApp : public Application {
     fs::create_directories(run_dir_ + "/logs");
     config_path_ = run_dir_ + "/config.yaml";
     WriteFileAtomically(config_path_, ConfigToYaml(config_));
-    participant_ = std::make_shared<DdsParticipant>(config_.transport, "trackgym-train");
+    // The launcher only reads small heartbeats: UDP is enough, and it then
+    // owns no shared-memory file that could outlive it.
+    TransportConfig transport = config_.transport;
+    transport.shared_memory = false;
+    participant_ = std::make_shared<DdsParticipant>(transport, "trackgym-train");
     status_ = std::make_unique<TopicReader<msg::ProcessStatus>>(
         participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
   }
