@@ -3,15 +3,27 @@
 # keeps its default (see README "Configuration").
 #
 # Tuned so that `trackgym train` learns on a 2-core CPU machine within an
-# hour (docs/results.md): a narrower network than the paper's, R2D2 value
-# rescaling for the ±100 terminal rewards, a faster target-network copy.
+# hour (docs/results.md has the runs behind each choice).
 env:
   scene:
     kind: basic
   target:
     behavior: hover
+  # One fixed task, hard enough that flying straight ahead fails (22%): the
+  # target starts 6–15 m away, up to 45° off the heading (the edge of the
+  # 90° field of view). Level 0 of the defaults (±20°, 6–12 m) is solved 55%
+  # of the time by flying forward.
+  curriculum:
+    bearing_deg: 45
+    max_distance: 15
   reward:
     kind: cascade
+    # The paper's shaping at full scale makes crashing (−100) better than
+    # flying on at −2 per step, and hovering next to the target better than
+    # intercepting it; at 0.1 the terminal rewards decide.
+    shaping_scale: 0.1
+  # A successful interception takes ~12 steps here; 100 steps bound a lost one.
+  max_steps: 100
 model:
   conv_channels: [16, 32, 32]
   fc_size: 128
@@ -20,6 +32,16 @@ learner:
   value_rescaling: true
   learning_rate: 2.5e-4
   target_update_period: 200
+actor:
+  # With the launcher's default 2 actors, Ape-X's alpha of 7 gives ε = 0.4
+  # and 0.0007; alpha 3 gives 0.4 and 0.026.
+  apex_alpha: 3
 replay:
   table:
+    # ~4 minutes of experience at this machine's rate, so that what is
+    # learned from follows the policy.
+    max_steps: 30000
     min_size_to_sample: 200
+training:
+  curriculum:
+    enabled: false

@@ -142,7 +142,7 @@ StepResult DroneEnv::Step(int action) {
   } else {
     result.info.reward_terms = reward_->Compute(
         {result.info.distance, result.info.heading_deg, result.info.altitude_gap});
-    result.reward = result.info.reward_terms.total();
+    result.reward = r.shaping_scale * result.info.reward_terms.total();
   }
   return_ += result.reward;
   if (!result.terminated) {

@@ -119,6 +119,8 @@ void RewardConfig::Validate() const {
               Str(stage3_distance), "must be in (0, stage2_distance]");
   Positive(intercept_distance, "intercept_distance");
   ConfigCheck(return_cutoff < 0, "return_cutoff", Str(return_cutoff), "must be negative");
+  ConfigCheck(shaping_scale > 0 && shaping_scale <= 1, "shaping_scale", Str(shaping_scale),
+              "must be in (0, 1]");
 }
 
 void GeofenceConfig::Validate() const {

@@ -56,6 +56,25 @@ TEST_F(EnvTest, StepRewardEqualsTheCascadeEquationAtTheNewState) {
   }
 }
 
+TEST_F(EnvTest, ShapingScaleMultipliesTheStepRewardButNotTheTerminalOnes) {
+  EnvConfig config;
+  config.reward.shaping_scale = 0.1;
+  DroneEnv env(config);
+  env.Reset(3);
+  const auto reward = MakeRewardFunction(config.reward);
+  const StepResult r = env.Step(static_cast<int>(Action::kYawLeft));
+  ASSERT_FALSE(r.terminated);
+  const RewardTerms expected = reward->Compute({r.info.distance, r.info.heading_deg, r.info.altitude_gap});
+  EXPECT_DOUBLE_EQ(r.reward, 0.1 * expected.total());
+  EXPECT_NE(expected.total(), 0.0);
+
+  StepResult last;
+  do last = env.Step(static_cast<int>(Action::kDown));
+  while (!last.terminated && !last.truncated);
+  ASSERT_EQ(last.info.termination, Termination::kCollision) << "flying down ends on the ground";
+  EXPECT_EQ(last.reward, config.reward.failure_reward);
+}
+
 TEST_F(EnvTest, ForwardActionMovesAboutSpeedTimesPeriod) {
   EnvConfig config;
   config.curriculum.min_distance = 30;  // keep the target out of reach

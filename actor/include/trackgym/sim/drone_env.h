@@ -49,7 +49,7 @@ struct StepInfo {
   double distance = 0;          // m, agent to target
   double heading_deg = 0;       // signed, + = target to the left
   double altitude_gap = 0;      // m, target minus agent
-  RewardTerms reward_terms;     // the shaping terms (zero on terminal steps)
+  RewardTerms reward_terms;     // the shaping terms before shaping_scale (zero on terminal steps)
 };
 
 struct StepResult {

@@ -170,6 +170,11 @@ struct RewardConfig {
   double success_reward = 100.0;
   double failure_reward = -100.0;
   double return_cutoff = -300.0;  // the episode ends once its return reaches this
+  // Multiplies the per-step shaping reward (not the terminal ±100). At 1 (the
+  // paper) and γ = 0.99, ending an episode by a crash (−100) is worth more
+  // than flying on at −2 per step (≈ −200), and hovering next to the target
+  // at ≈ +2 per step beats intercepting it; below ~0.4 neither pays.
+  double shaping_scale = 1.0;
   template <typename A> void Serialize(A* a) {
     a->Visit("kind", &kind);
     a->Visit("phi", &phi);
@@ -179,6 +184,7 @@ struct RewardConfig {
     a->Visit("success_reward", &success_reward);
     a->Visit("failure_reward", &failure_reward);
     a->Visit("return_cutoff", &return_cutoff);
+    a->Visit("shaping_scale", &shaping_scale);
   }
   void Validate() const;
 };
