@@ -29,12 +29,13 @@ trackgym_strict_warnings(trackgym_actor_config)
 # What an actor process adds to the simulator: observation encoding, frame
 # stacks for acting, exploration schedules, cutting episodes into sequences.
 add_library(trackgym_actor STATIC
+  src/episode_runner.cc
   src/epsilon_schedule.cc
   src/frame_history.cc
   src/observation_encoder.cc
   src/sequence_builder.cc)
 target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_actor_config trackgym_learning)
+target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_actor_config trackgym_learning trackgym_config)
 trackgym_strict_warnings(trackgym_actor)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)

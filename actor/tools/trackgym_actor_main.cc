@@ -16,10 +16,8 @@
 #include <chrono>
 #include <optional>
 
+#include "trackgym/actor/episode_runner.h"
 #include "trackgym/actor/epsilon_schedule.h"
-#include "trackgym/actor/frame_history.h"
-#include "trackgym/actor/observation_encoder.h"
-#include "trackgym/actor/sequence_builder.h"
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/memory_reuse.h"
@@ -28,9 +26,7 @@
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/config/trackgym_config.h"
-#include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/weights_message.h"
-#include "trackgym/sim/drone_env.h"
 
 namespace trackgym::actor {
 namespace {
@@ -40,16 +36,6 @@ using namespace std::chrono_literals;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-FlatState Flatten(const learner::RecurrentState& state) {
-  FlatState flat;
-  if (state.h.defined()) {
-    const torch::Tensor h = state.h.reshape({-1}).contiguous(), c = state.c.reshape({-1}).contiguous();
-    flat.h.assign(h.data_ptr<float>(), h.data_ptr<float>() + h.numel());
-    flat.c.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-  }
-  return flat;
-}
-
 class ActorApp : public Application {
  public:
   ActorApp(const TrackGymConfig& config, int actor_id, int num_actors, int64_t max_episodes)
@@ -57,12 +43,7 @@ class ActorApp : public Application {
         actor_id_(actor_id),
         max_episodes_(max_episodes),
         instance_("actor-" + std::to_string(actor_id)),
-        model_(Resolved(config)),
-        env_(config.env),
-        policy_(model_, config.actor.seed * 7919 + static_cast<uint64_t>(actor_id)),
-        encoder_(config.env.camera.max_depth, model_.use_rgb, config.actor.zstd_level),
-        history_(model_),
-        builder_(BuilderConfig(config, model_, actor_id)),
+        runner_(config, actor_id, config.actor.seed * 7919 + static_cast<uint64_t>(actor_id)),
         epsilon_(config.actor, actor_id, num_actors),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_)),
         experience_(participant_, topics::kExperience),
@@ -86,40 +67,24 @@ class ActorApp : public Application {
       spdlog::warn("{}: no weights within {} s; acting with its initial network", instance_,
                    config_.actor.wait_for_weights_s);
     }
+    const auto acting_start = Clock::now();
     while (!stop_.stopped() && (max_episodes_ == 0 || episodes_ < max_episodes_)) {
       if (!RunEpisode()) break;
     }
+    const double acting_s = Seconds(Clock::now() - acting_start);
     PublishStatus();
     (void)experience_.WaitForAcknowledgments(5s);
-    spdlog::info("{}: {} episodes, {} env steps, {} sequences, weights version {} ({} applied)", instance_, episodes_,
-                 env_steps_, sequences_, weights_version_, weights_applied_);
+    spdlog::info("{}: {} episodes, {} env steps in {:.1f} s ({:.1f} env steps/s), {} sequences, weights version {} "
+                 "({} applied)",
+                 instance_, episodes_, runner_.env_steps(), acting_s,
+                 static_cast<double>(runner_.env_steps()) / std::max(acting_s, 1e-9), sequences_, weights_version_,
+                 weights_applied_);
     return 0;
   }
 
   void stop() override { stop_.Stop(); }
 
  private:
-  static learner::ModelConfig Resolved(const TrackGymConfig& config) {
-    learner::ModelConfig model = config.model;
-    learner::LearningConfig learning = config.learner;
-    learner::ApplyAlgorithmPreset(&learning, &model);
-    return model;
-  }
-
-  static SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const learner::ModelConfig& model,
-                                             int actor_id) {
-    SequenceBuilderConfig b;
-    b.actor_id = static_cast<uint32_t>(actor_id);
-    b.length = config.actor.sequence_length;
-    b.period = config.actor.sequence_period;
-    b.history_frames = model.frame_stack - 1;
-    b.burn_in = config.learner.burn_in;
-    b.gamma = config.learner.gamma;
-    b.priority_eta = config.learner.priority_eta;
-    b.use_rgb = model.use_rgb;
-    return b;
-  }
-
   bool WaitForFirstWeights() {
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(config_.actor.wait_for_weights_s));
@@ -139,7 +104,7 @@ class ActorApp : public Application {
     const uint64_t version = newest->version();
     const uint64_t published_ns = newest->publish_time_ns();
     const uint64_t newest_step = newest->learner_step();
-    if (Status s = policy_.LoadWeights(learner::FromWeightsMessage(std::move(*newest))); !s.ok()) {
+    if (Status s = runner_.policy().LoadWeights(learner::FromWeightsMessage(std::move(*newest))); !s.ok()) {
       spdlog::error("{}: refused weights version {}: {}", instance_, version, s.ToString());
       return false;
     }
@@ -186,39 +151,24 @@ class ActorApp : public Application {
 
   bool RunEpisode() {
     FollowCurriculum();
-    env_.set_curriculum_level(level_);
+    runner_.env().set_curriculum_level(level_);
     const uint64_t episode_id = next_episode_id_++;
-    EncodedObservation observation = encoder_.Encode(env_.Reset(config_.actor.seed ^ (episode_id * 0x9E3779B97F4A7C15ull)));
-    history_.Reset(observation);
-    learner::RecurrentState state = policy_.InitialState();
-    builder_.Begin(episode_id, std::move(observation), Flatten(state));
-    const double epsilon = epsilon_.Value(env_steps_);
-    while (true) {
+    EpisodeHooks hooks;
+    hooks.before_act = [this] {
       ApplyNewestWeights(0ms);
-      const auto act_start = Clock::now();
-      learner::ActResult act = policy_.Act(history_.Input(), state, epsilon);
-      act_s_ += Seconds(Clock::now() - act_start);
-      if (!Publish(builder_.Act(act.q_values, act.action, weights_version_))) return false;
-      const auto env_start = Clock::now();
-      sim::StepResult step = env_.Step(act.action);
-      env_s_ += Seconds(Clock::now() - env_start);
-      ++env_steps_;
-      EncodedObservation next = encoder_.Encode(step.observation);
-      history_.Push(next);
-      const StepEnd end = step.terminated ? StepEnd::kTerminated : step.truncated ? StepEnd::kTruncated : StepEnd::kNone;
-      std::vector<float> next_q;
-      if (end == StepEnd::kTruncated) next_q = policy_.Act(history_.Input(), act.state, 0).q_values;
-      if (!Publish(builder_.Step(static_cast<float>(step.reward), end, std::move(next), Flatten(act.state), next_q))) {
-        return false;
-      }
-      state = act.state;
+      return weights_version_;
+    };
+    hooks.publish = [this](std::vector<msg::Sequence>&& sequences) { return Publish(std::move(sequences)); };
+    hooks.keep_going = [this] {
       if (Clock::now() - last_status_ >= std::chrono::duration<double>(config_.actor.status_period_s)) PublishStatus();
-      if (end != StepEnd::kNone) {
-        PublishResult(episode_id, step);
-        return true;
-      }
-      if (stop_.stopped()) return false;
-    }
+      return !stop_.stopped();
+    };
+    const std::optional<sim::StepResult> last =
+        runner_.Run(episode_id, config_.actor.seed ^ (episode_id * 0x9E3779B97F4A7C15ull),
+                    epsilon_.Value(runner_.env_steps()), hooks);
+    if (!last) return false;
+    PublishResult(episode_id, *last);
+    return true;
   }
 
   void PublishResult(uint64_t episode_id, const sim::StepResult& step) {
@@ -234,18 +184,18 @@ class ActorApp : public Application {
     r.success(success);
     r.termination(static_cast<uint8_t>(step.info.termination));
     r.weights_version(weights_version_);
-    r.curriculum_level(static_cast<uint32_t>(env_.curriculum_level()));
+    r.curriculum_level(static_cast<uint32_t>(runner_.env().curriculum_level()));
     if (Status s = results_.Write(r, 1000ms); !s.ok()) spdlog::warn("{}: episode result: {}", instance_, s.ToString());
   }
 
   void PublishStatus() {
     const auto now = Clock::now();
     const double period = Seconds(now - last_status_);
-    const double steps_per_s = period > 0 ? static_cast<double>(env_steps_ - status_steps_) / period : 0;
+    const double steps_per_s = period > 0 ? static_cast<double>(runner_.env_steps() - status_steps_) / period : 0;
     last_status_ = now;
-    status_steps_ = env_steps_;
-    const double steps = static_cast<double>(std::max<int64_t>(env_steps_, 1));
-    const Counters counters{{"env_steps", static_cast<double>(env_steps_)},
+    status_steps_ = runner_.env_steps();
+    const double steps = static_cast<double>(std::max<int64_t>(runner_.env_steps(), 1));
+    const Counters counters{{"env_steps", static_cast<double>(runner_.env_steps())},
                             {"env_steps_per_s", steps_per_s},
                             {"episodes", static_cast<double>(episodes_)},
                             {"successes", static_cast<double>(successes_)},
@@ -254,10 +204,10 @@ class ActorApp : public Application {
                             {"weights_applied", static_cast<double>(weights_applied_)},
                             {"weights_skipped", static_cast<double>(weights_skipped_)},
                             {"weights_latency_ms", weights_latency_ms_},
-                            {"epsilon", epsilon_.Value(env_steps_)},
+                            {"epsilon", epsilon_.Value(runner_.env_steps())},
                             {"curriculum_level", static_cast<double>(level_)},
-                            {"act_ms_per_step", 1000 * act_s_ / steps},
-                            {"env_ms_per_step", 1000 * env_s_ / steps},
+                            {"act_ms_per_step", 1000 * runner_.act_seconds() / steps},
+                            {"env_ms_per_step", 1000 * runner_.env_seconds() / steps},
                             {"blocked_s", blocked_s_}};
     (void)status_.Write(MakeProcessStatus("actor", instance_, Seconds(now - start_), counters), 500ms);
   }
@@ -266,12 +216,7 @@ class ActorApp : public Application {
   int actor_id_;
   int64_t max_episodes_;
   std::string instance_;
-  learner::ModelConfig model_;
-  sim::DroneEnv env_;
-  learner::ActingPolicy policy_;
-  ObservationEncoder encoder_;
-  FrameHistory history_;
-  SequenceBuilder builder_;
+  EpisodeRunner runner_;
   EpsilonSchedule epsilon_;
   std::shared_ptr<DdsParticipant> participant_;
   TopicWriter<msg::Sequence> experience_;
@@ -286,12 +231,11 @@ class ActorApp : public Application {
   uint64_t weights_applied_ = 0;
   uint64_t weights_skipped_ = 0;
   double weights_latency_ms_ = 0;
-  int64_t env_steps_ = 0;
   int64_t status_steps_ = 0;
   int64_t episodes_ = 0;
   int64_t successes_ = 0;
   int64_t sequences_ = 0;
-  double act_s_ = 0, env_s_ = 0, blocked_s_ = 0;
+  double blocked_s_ = 0;
   Clock::time_point start_, last_status_;
 };
 
@@ -317,20 +261,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "trackgym-actor: --actor-id %d must be below --num-actors %d\n", actor_id, num_actors);
     return 2;
   }
-  try {
+  return trackgym::RunMain("trackgym-actor", [&] {
     if (!discovery.empty()) overrides.push_back("transport.discovery_server=" + discovery);
-    const auto config = config_path.empty()
-                            ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(overrides)
-                            : trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, overrides);
+    const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-actor-" + std::to_string(actor_id));
     torch::set_num_threads(1);
     trackgym::actor::ActorApp app(config, actor_id, num_actors, max_episodes);
     return trackgym::RunUntilShutdownSignal(app);
-  } catch (const trackgym::ConfigError& e) {
-    std::fprintf(stderr, "trackgym-actor: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trackgym-actor: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -126,19 +126,11 @@ int main(int argc, char** argv) {
   cli.add_flag("--frames", o.frames, "write episode_N/frame_NNN.png");
   cli.add_option("--scale", o.scale, "image upscaling in outputs")->check(CLI::Range(1, 16));
   CLI11_PARSE(cli, argc, argv);
-  try {
-    auto config = o.config_path.empty()
-                      ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(o.overrides)
-                      : trackgym::LoadConfig<trackgym::TrackGymConfig>(o.config_path, o.overrides);
+  return trackgym::RunMain("trackgym-sim", [&] {
+    auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(o.config_path, o.overrides);
     if (level >= 0) config.env.curriculum.level = std::min(level, config.env.curriculum.max_level);
     trackgym::InitLogging(config.logging, "trackgym-sim");
     trackgym::sim::SimApp app(config, o);
     return trackgym::RunUntilShutdownSignal(app);
-  } catch (const trackgym::ConfigError& e) {
-    std::fprintf(stderr, "trackgym-sim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trackgym-sim: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -6,7 +6,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <thread>
+
+#include "trackgym/common/config_error.h"
 
 namespace trackgym {
 
@@ -50,6 +53,18 @@ int RunUntilShutdownSignal(Application& app) {
   finished.store(true);
   watcher.join();
   return code;
+}
+
+int RunMain(const char* program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 1;
+  }
 }
 
 }  // namespace trackgym

@@ -433,7 +433,7 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--seed", eval.seed, "seed of the first episode (then +1)")->capture_default_str();
   eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");
   CLI11_PARSE(cli, argc, argv);
-  try {
+  return trackgym::RunMain("trackgym", [&] {
     if (train_cmd->parsed()) {
       trackgym::InitLogging({}, "trackgym-train");
       TrainApp app(train);
@@ -443,11 +443,5 @@ int main(int argc, char** argv) {
     torch::set_num_threads(1);
     EvalApp app(eval);
     return trackgym::RunUntilShutdownSignal(app);
-  } catch (const trackgym::ConfigError& e) {
-    std::fprintf(stderr, "trackgym: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trackgym: %s\n", e.what());
-    return 1;
-  }
+  });
 }

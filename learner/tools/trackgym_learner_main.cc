@@ -344,19 +344,11 @@ int main(int argc, char** argv) {
   cli.add_option("--run-dir", run_dir, "metrics, episodes and checkpoints go here");
   cli.add_flag("--resume", resume, "continue from the newest checkpoint in RUN_DIR/checkpoints");
   CLI11_PARSE(cli, argc, argv);
-  try {
-    const auto config = config_path.empty()
-                            ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(overrides)
-                            : trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, overrides);
+  return trackgym::RunMain("trackgym-learner", [&] {
+    const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-learner");
     torch::set_num_threads(config.learner.threads);
     trackgym::learner::LearnerApp app(config, run_dir, resume);
     return trackgym::RunUntilShutdownSignal(app);
-  } catch (const trackgym::ConfigError& e) {
-    std::fprintf(stderr, "trackgym-learner: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trackgym-learner: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   cli.add_option("--config", config_path, "YAML with transport/logging sections");
   cli.add_option("--set", overrides, "override a config key, e.g. --set transport.domain_id=3");
   CLI11_PARSE(cli, argc, argv);
-  try {
+  return trackgym::RunMain("trackgym-play", [&] {
     using trackgym::replay::PlayConfig;
     // A run config has more sections than play needs: read only its own.
     PlayConfig config;
@@ -123,11 +123,5 @@ int main(int argc, char** argv) {
     trackgym::InitLogging(config.logging, "trackgym-play");
     trackgym::replay::PlayApp app(config, log, rate, readers);
     return trackgym::RunUntilShutdownSignal(app);
-  } catch (const trackgym::ConfigError& e) {
-    std::fprintf(stderr, "trackgym-play: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trackgym-play: %s\n", e.what());
-    return 1;
-  }
+  });
 }

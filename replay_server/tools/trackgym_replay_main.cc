@@ -89,18 +89,10 @@ int main(int argc, char** argv) {
   cli.add_flag("--restore", restore, "start from the newest complete checkpoint");
   cli.add_option("--preload", preload, "warm start: insert every sequence of this experience log");
   CLI11_PARSE(cli, argc, argv);
-  try {
-    const auto config = config_path.empty()
-                            ? trackgym::LoadConfigDefaults<trackgym::TrackGymConfig>(overrides)
-                            : trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, overrides);
+  return trackgym::RunMain("trackgym-replay", [&] {
+    const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-replay");
     trackgym::replay::ReplayApp app(config, restore, preload);
     return trackgym::RunUntilShutdownSignal(app);
-  } catch (const trackgym::ConfigError& e) {
-    std::fprintf(stderr, "trackgym-replay: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "trackgym-replay: %s\n", e.what());
-    return 1;
-  }
+  });
 }

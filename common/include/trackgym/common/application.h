@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 
 namespace trackgym {
@@ -33,6 +34,11 @@ void BlockShutdownSignals();
 // Runs app.run() on the calling thread; a watcher thread calls app.stop() on
 // SIGINT or SIGTERM. Returns run()'s exit code.
 int RunUntilShutdownSignal(Application& app);
+
+// For main() only: runs `body` (builds the app from the parsed flags and runs
+// it) and turns what it throws into an exit code with "program: message" on
+// stderr: 2 for a bad config (ConfigError), 1 for any other error.
+int RunMain(const char* program, const std::function<int()>& body);
 
 // A stop request that loops can poll or sleep on. Thread-safe.
 class StopToken {

@@ -56,6 +56,13 @@ T LoadConfigDefaults(const std::vector<std::string>& overrides = {}) {
   return LoadConfigFromYaml<T>(YAML::Node(YAML::NodeType::Map), "defaults", overrides);
 }
 
+// `path` plus overrides, or the defaults plus overrides when `path` is empty
+// (a `--config` flag left out).
+template <typename T>
+T LoadConfigOrDefaults(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  return path.empty() ? LoadConfigDefaults<T>(overrides) : LoadConfig<T>(path, overrides);
+}
+
 template <typename T>
 std::string ConfigToYaml(const T& config) {
   YAML::Emitter out;

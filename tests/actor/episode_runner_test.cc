@@ -1,0 +1,87 @@
+// EpisodeRunner: the actor's loop without transport — one action per step,
+// sequences that cover the whole episode with the weights version they were
+// acted with, early stops by its hooks. Real ODE, OSMesa and LibTorch.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "log_guard.h"
+#include "trackgym/actor/episode_runner.h"
+#include "trackgym/common/message_validation.h"
+
+namespace trackgym::actor {
+namespace {
+
+// A camera and network small enough for a unit test.
+TrackGymConfig TinyConfig() {
+  TrackGymConfig c;
+  c.env.camera.width = c.model.width = 48;
+  c.env.camera.height = c.model.height = 36;
+  c.model.conv_channels = {8, 16, 16};
+  c.model.fc_size = 32;
+  c.model.lstm_size = 16;
+  c.actor.sequence_length = 8;
+  c.actor.sequence_period = 4;
+  c.learner.burn_in = 2;
+  c.env.max_steps = 30;
+  c.Validate();
+  return c;
+}
+
+using EpisodeRunnerTest = testing::TrackGymTest;
+
+TEST_F(EpisodeRunnerTest, EveryStepIsActedOnceAndItsSequencesCoverTheEpisode) {
+  const TrackGymConfig config = TinyConfig();
+  EpisodeRunner runner(config, 3, 11);
+  int acts = 0;
+  std::vector<msg::Sequence> sequences;
+  EpisodeHooks hooks;
+  hooks.before_act = [&] { return static_cast<uint64_t>(100 + acts++); };
+  hooks.publish = [&](std::vector<msg::Sequence>&& completed) {
+    for (auto& s : completed) sequences.push_back(std::move(s));
+    return true;
+  };
+  const auto last = runner.Run(42, 5, 1.0, hooks);
+  ASSERT_TRUE(last.has_value());
+  const int steps = last->info.step;
+  EXPECT_TRUE(last->terminated || last->truncated);
+  EXPECT_EQ(acts, steps);
+  EXPECT_EQ(runner.env_steps(), steps);
+  EXPECT_GT(runner.env_seconds(), 0);
+  EXPECT_GT(runner.act_seconds(), 0);
+
+  ASSERT_FALSE(sequences.empty());
+  std::map<uint32_t, int> covered;  // episode step -> sequences holding it
+  for (const auto& s : sequences) {
+    EXPECT_EQ(ValidateSequence(s), "");
+    EXPECT_EQ(s.actor_id(), 3u);
+    EXPECT_EQ(s.episode_id(), 42u);
+    EXPECT_EQ(s.lstm_h().size(), 16u);
+    EXPECT_GE(s.weights_version(), 100u);
+    EXPECT_LT(s.weights_version(), 100u + static_cast<uint64_t>(steps));
+    for (uint32_t t = 0; t < s.num_steps(); ++t) ++covered[s.first_step() + t];
+  }
+  for (int t = 0; t < steps; ++t) EXPECT_GT(covered[static_cast<uint32_t>(t)], 0) << "step " << t;
+  const msg::Sequence& final_one = sequences.back();
+  EXPECT_EQ(final_one.first_step() + final_one.num_steps(), static_cast<uint32_t>(steps));
+  EXPECT_NE(final_one.step_end().back(), 0) << "the episode's end is in its last sequence";
+}
+
+TEST_F(EpisodeRunnerTest, HooksEndAnEpisodeEarly) {
+  EpisodeRunner runner(TinyConfig(), 0, 1);
+  int steps = 0;
+  EpisodeHooks stop_after_three;
+  stop_after_three.keep_going = [&] { return ++steps < 3; };
+  EXPECT_FALSE(runner.Run(1, 7, 0.0, stop_after_three).has_value());
+  EXPECT_EQ(runner.env_steps(), 3);
+
+  EpisodeHooks refuse_to_publish;
+  refuse_to_publish.publish = [](std::vector<msg::Sequence>&&) { return false; };
+  EXPECT_FALSE(runner.Run(2, 7, 0.0, refuse_to_publish).has_value());
+  EXPECT_EQ(runner.env_steps(), 3) << "stopped before its first step";
+
+  EXPECT_TRUE(runner.Run(3, 7, 1.0, EpisodeHooks{}).has_value()) << "the runner is reusable after an early stop";
+}
+
+}  // namespace
+}  // namespace trackgym::actor
