@@ -4,7 +4,8 @@ include(GoogleTest)
 add_library(trackgym_test_support STATIC
   support/child_process.cc
   support/log_guard.cc
-  support/sample_messages.cc)
+  support/sample_messages.cc
+  support/text_file.cc)
 target_include_directories(trackgym_test_support PUBLIC support)
 target_link_libraries(trackgym_test_support PUBLIC trackgym_common GTest::gtest)
 trackgym_strict_warnings(trackgym_test_support)

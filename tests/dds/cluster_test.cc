@@ -12,11 +12,11 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "child_process.h"
 #include "log_guard.h"
 #include "test_domains.h"
+#include "text_file.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/poll_until.h"
 #include "trackgym/common/process_status.h"
@@ -28,13 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::map<std::string, pid_t> ReadProcesses(const std::string& path) {
   std::map<std::string, pid_t> out;
@@ -109,7 +102,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   ASSERT_TRUE(await([&] {
     return counter("learner", "updates") >= 10 && counter("actor-0", "weights_version") > 1 &&
            counter("actor-1", "weights_version") > 1 && counter("actor-0", "sequences") > 0;
-  }, 120s)) << Slurp(tmp.path() + "/train.out");
+  }, 120s)) << ReadTextFile(tmp.path() + "/train.out");
   std::string replay_instance;
   ASSERT_TRUE(await([&] {
     for (const auto& [instance, s] : latest) {
@@ -125,7 +118,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
 
   // SIGKILL an actor: the launcher restarts it and training goes on.
   const auto before_kill = ReadProcesses(run + "/processes");
-  ASSERT_EQ(before_kill.size(), 4u) << Slurp(run + "/processes");
+  ASSERT_EQ(before_kill.size(), 4u) << ReadTextFile(run + "/processes");
   const pid_t killed = before_kill.at("actor-0");
   ASSERT_EQ(::kill(killed, SIGKILL), 0);
   const double updates_at_kill = counter("learner", "updates");
@@ -134,18 +127,18 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
     return now.count("actor-0") && now.at("actor-0") != killed && latest.count("actor-0") &&
            static_cast<pid_t>(latest.at("actor-0").pid()) == now.at("actor-0") &&
            counter("actor-0", "env_steps") > 0 && counter("learner", "updates") > updates_at_kill + 5;
-  }, 90s)) << Slurp(tmp.path() + "/train.out");
+  }, 90s)) << ReadTextFile(tmp.path() + "/train.out");
   const auto all = ReadProcesses(run + "/processes");
 
   // Ctrl-C: everything stops in order, exit 0, nothing left behind.
   train->Signal(SIGINT);
   const auto code = train->Wait(180s);
   ASSERT_TRUE(code.has_value());
-  EXPECT_EQ(*code, 0) << Slurp(tmp.path() + "/train.out");
+  EXPECT_EQ(*code, 0) << ReadTextFile(tmp.path() + "/train.out");
   for (const auto& [name, pid] : all) EXPECT_FALSE(Alive(pid)) << name;
   EXPECT_FALSE(Alive(killed));
   EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
-  const std::string out = Slurp(tmp.path() + "/train.out");
+  const std::string out = ReadTextFile(tmp.path() + "/train.out");
   EXPECT_NE(out.find("actor-0 exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("1 actor restarts"), std::string::npos) << out;
   for (const char* file : {"config.yaml", "metrics.jsonl", "episodes.csv", "reward.png", "success.png",
@@ -164,10 +157,10 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
                         tmp.path() + "/resume.out");
   const auto resumed_code = resumed->Wait(180s);
   ASSERT_TRUE(resumed_code.has_value());
-  EXPECT_EQ(*resumed_code, 0) << Slurp(tmp.path() + "/resume.out");
-  const std::string learner_log = Slurp(run + "/logs/learner.log");
+  EXPECT_EQ(*resumed_code, 0) << ReadTextFile(tmp.path() + "/resume.out");
+  const std::string learner_log = ReadTextFile(run + "/logs/learner.log");
   EXPECT_NE(learner_log.find("resumed from " + run + "/checkpoints/checkpoint-"), std::string::npos) << learner_log;
-  EXPECT_NE(Slurp(run + "/logs/replay.log").find("restored"), std::string::npos);
+  EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
   EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
 
@@ -176,7 +169,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
                      tmp.path() + "/eval.out");
   const auto eval_code = eval->Wait(120s);
   ASSERT_TRUE(eval_code.has_value());
-  const std::string table = Slurp(tmp.path() + "/eval.out");
+  const std::string table = ReadTextFile(tmp.path() + "/eval.out");
   EXPECT_EQ(*eval_code, 0) << table;
   EXPECT_NE(table.find("| algorithm | success % | mean interception steps | mean reward |"), std::string::npos)
       << table;

@@ -8,26 +8,18 @@
 #include <unistd.h>
 
 #include <cstdlib>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "child_process.h"
 #include "log_guard.h"
 #include "test_domains.h"
+#include "text_file.h"
 #include "trackgym/common/poll_until.h"
 
 namespace trackgym::testing {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 int Run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
 
@@ -100,17 +92,17 @@ TEST_F(NetnsTest, SequencesAndWeightsCrossBetweenNamespacesThroughADiscoveryServ
 
   const std::string metrics = tmp.path() + "/run/metrics.jsonl";
   const bool trained = PollUntil([&] {
-    const std::string m = Slurp(metrics);
+    const std::string m = ReadTextFile(metrics);
     const size_t at = m.rfind("\"updates\":");
     return at != std::string::npos && std::stod(m.substr(at + 10)) >= 5;
   }, 150s);
-  ASSERT_TRUE(trained) << "learner log:\n" << Slurp(tmp.path() + "/learner.log") << "\nactor log:\n"
-                       << Slurp(tmp.path() + "/actor.log");
+  ASSERT_TRUE(trained) << "learner log:\n" << ReadTextFile(tmp.path() + "/learner.log") << "\nactor log:\n"
+                       << ReadTextFile(tmp.path() + "/actor.log");
   // Let a weights broadcast after those updates arrive, then stop the actor.
   std::this_thread::sleep_for(2s);
   actor.Signal(SIGTERM);
   ASSERT_EQ(actor.Wait(30s), 0);
-  const std::string actor_log = Slurp(tmp.path() + "/actor.log");
+  const std::string actor_log = ReadTextFile(tmp.path() + "/actor.log");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(actor_log, m, std::regex(R"(weights version (\d+) \((\d+) applied\))"))) << actor_log;
   EXPECT_GT(std::stoul(m[1]), 1u) << actor_log;  // version 1 is the learner's initial broadcast
