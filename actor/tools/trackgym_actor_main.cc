@@ -74,10 +74,10 @@ class ActorApp : public Application {
     const double acting_s = Seconds(Clock::now() - acting_start);
     PublishStatus();
     (void)experience_.WaitForAcknowledgments(5s);
-    spdlog::info("{}: {} episodes, {} env steps in {:.1f} s ({:.1f} env steps/s), {} sequences, weights version {} "
-                 "({} applied)",
+    spdlog::info("{}: {} episodes, {} env steps in {:.1f} s ({:.1f} env steps/s), {} sequences ({:.1f} s publishing), "
+                 "weights version {} ({} applied)",
                  instance_, episodes_, runner_.env_steps(), acting_s,
-                 static_cast<double>(runner_.env_steps()) / std::max(acting_s, 1e-9), sequences_, weights_version_,
+                 static_cast<double>(runner_.env_steps()) / std::max(acting_s, 1e-9), sequences_, blocked_s_, weights_version_,
                  weights_applied_);
     return 0;
   }

@@ -29,6 +29,18 @@ TEST(BoundedQueueTest, PopTimesOutWhenEmpty) {
   EXPECT_EQ(queue.Pop(20ms, &out).code(), StatusCode::kTimeout);
 }
 
+// A zero timeout is a poll: it reports what is there now, closed or not.
+TEST(BoundedQueueTest, ZeroTimeoutPollReportsEmptyItemAndClosed) {
+  BoundedQueue<int> queue(2);
+  int out = 0;
+  EXPECT_EQ(queue.Pop(0ms, &out).code(), StatusCode::kTimeout);
+  ASSERT_TRUE(queue.TryPush(3));
+  ASSERT_TRUE(queue.Pop(0ms, &out).ok());
+  EXPECT_EQ(out, 3);
+  queue.Close();
+  EXPECT_EQ(queue.Pop(0ms, &out).code(), StatusCode::kUnavailable);
+}
+
 TEST(BoundedQueueTest, CloseWakesBlockedPopAndDrainsRemainingItems) {
   BoundedQueue<int> queue(4);
   ASSERT_TRUE(queue.TryPush(7));

@@ -49,7 +49,10 @@ class BoundedQueue {
   // or the queue is closed and empty (kUnavailable).
   Status Pop(std::chrono::nanoseconds timeout, T* out) {
     std::unique_lock<std::mutex> lock(mu_);
-    if (!not_empty_.wait_for(lock, timeout, [&] { return closed_ || !items_.empty(); })) {
+    const auto ready = [&] { return closed_ || !items_.empty(); };
+    // A zero-timeout poll (an actor checks for weights every step) must not
+    // enter the kernel: wait_for would still make a futex call.
+    if (!ready() && (timeout <= std::chrono::nanoseconds::zero() || !not_empty_.wait_for(lock, timeout, ready))) {
       return Status::Timeout("queue empty");
     }
     if (items_.empty()) return Status::Unavailable("queue closed");
