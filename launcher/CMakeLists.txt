@@ -3,16 +3,18 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_library(trackgym_launcher STATIC
+  src/checkpoint_evaluator.cc
   src/cluster_progress.cc
   src/learning_curves.cc
+  src/policy_evaluation.cc
   src/process_supervisor.cc
   src/shm_janitor.cc)
 target_include_directories(trackgym_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(trackgym_launcher PUBLIC trackgym_common ${OpenCV_LIBS})
+target_link_libraries(trackgym_launcher PUBLIC trackgym_common trackgym_actor trackgym_sim_video trackgym_config ${OpenCV_LIBS})
 trackgym_strict_warnings(trackgym_launcher)
 
 add_executable(trackgym tools/trackgym_main.cc)
-target_link_libraries(trackgym PRIVATE trackgym_launcher trackgym_actor trackgym_sim_video trackgym_config CLI11::CLI11)
+target_link_libraries(trackgym PRIVATE trackgym_launcher CLI11::CLI11)
 # Where the build put the tools, for running from the build tree; installed,
 # they are found next to `trackgym`.
 target_compile_definitions(trackgym PRIVATE

@@ -83,8 +83,9 @@ target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor G
 trackgym_strict_warnings(actor_tests)
 gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 
-# The launcher's parts (processes, plots, shared-memory cleanup; no DDS).
-add_executable(launcher_tests launcher/launcher_parts_test.cc)
+# The launcher's parts (processes, plots, shared-memory cleanup, checkpoint
+# evaluation; no DDS).
+add_executable(launcher_tests launcher/launcher_parts_test.cc launcher/checkpoint_evaluator_test.cc)
 target_link_libraries(launcher_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
 trackgym_strict_warnings(launcher_tests)
 gtest_discover_tests(launcher_tests TEST_PREFIX "launcher." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

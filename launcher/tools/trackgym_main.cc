@@ -9,8 +9,11 @@
 // them alive (a dead actor is restarted), shows progress on one line, and
 // stops everything in order on Ctrl-C or at the end of the duration: actors,
 // then the learner (final checkpoint), then the replay server (final
-// checkpoint). The run directory then holds config.yaml, logs/, metrics.jsonl,
-// episodes.csv, checkpoints/, replay_checkpoints/, reward.png, success.png.
+// checkpoint). Each learner checkpoint is evaluated as it appears (see
+// CheckpointEvaluator), the final one after the learner stops. The run
+// directory then holds config.yaml, logs/, metrics.jsonl, episodes.csv,
+// checkpoints/, best/, evaluations.csv, replay_checkpoints/, reward.png,
+// success.png.
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -24,12 +27,12 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <thread>
 
-#include "trackgym/actor/frame_history.h"
-#include "trackgym/actor/observation_encoder.h"
 #include "trackgym/common/application.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_loader.h"
@@ -37,14 +40,14 @@
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/config/trackgym_config.h"
+#include "trackgym/launcher/checkpoint_evaluator.h"
 #include "trackgym/launcher/cluster_progress.h"
 #include "trackgym/launcher/learning_curves.h"
+#include "trackgym/launcher/policy_evaluation.h"
 #include "trackgym/launcher/process_supervisor.h"
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
-#include "trackgym/sim/drone_env.h"
-#include "trackgym/sim/episode_recorder.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -133,6 +136,7 @@ class TrainApp : public Application {
     participant_ = std::make_shared<DdsParticipant>(transport, "trackgym-train");
     status_ = std::make_unique<TopicReader<msg::ProcessStatus>>(
         participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
+    if (config_.training.evaluation.episodes > 0) evaluator_ = std::make_unique<CheckpointEvaluator>(config_, run_dir_);
   }
 
   int run() override {
@@ -157,8 +161,17 @@ class TrainApp : public Application {
                          true});
     }
     WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
+    std::thread evaluation;
+    if (evaluator_) evaluation = std::thread([this] { EvaluateWhileTraining(); });
     const int code = Supervise();
+    evaluation_stop_.Stop();
+    if (evaluation.joinable()) evaluation.join();
     Shutdown();
+    if (evaluator_) {
+      std::printf("evaluating the final checkpoint (%d episodes)\n", config_.training.evaluation.episodes);
+      std::fflush(stdout);
+      EvaluateNewestCheckpoint([] { return true; });
+    }
     const int removed = RemoveOrphanedShm(shm_before);
     if (removed > 0) spdlog::info("removed {} shared-memory files left by killed processes", removed);
     Summarize();
@@ -169,6 +182,35 @@ class TrainApp : public Application {
 
  private:
   double Now() const { return Seconds(Clock::now() - start_); }
+
+  // Evaluates each learner checkpoint soon after it appears (one every
+  // training.checkpoint_period_s), until Supervise() returns. Runs on its own
+  // thread: an evaluation takes seconds.
+  void EvaluateWhileTraining() {
+    while (!evaluation_stop_.WaitFor(5s)) {
+      EvaluateNewestCheckpoint([this] { return !evaluation_stop_.stopped(); });
+    }
+  }
+
+  void EvaluateNewestCheckpoint(const std::function<bool()>& keep_going) {
+    CheckpointEvaluation e;
+    const Status s = evaluator_->EvaluateNewest(Now(), keep_going, &e);
+    if (s.code() == StatusCode::kNotFound || s.code() == StatusCode::kUnavailable) return;
+    if (!s.ok()) {
+      spdlog::warn("checkpoint evaluation: {}", s.ToString());
+      return;
+    }
+    char summary[96];
+    std::snprintf(summary, sizeof(summary), "  eval %.0f%% (best %.0f%%)", 100 * e.result.success_rate(),
+                  100 * evaluator_->best()->result.success_rate());
+    std::lock_guard<std::mutex> lock(evaluation_mu_);
+    evaluation_summary_ = summary;
+  }
+
+  std::string EvaluationSummary() const {
+    std::lock_guard<std::mutex> lock(evaluation_mu_);
+    return evaluation_summary_;
+  }
 
   int Supervise() {
     const bool tty = ::isatty(STDOUT_FILENO) != 0;
@@ -209,7 +251,8 @@ class TrainApp : public Application {
       if (Now() >= duration_s_) break;
       const auto since = Clock::now() - last_line;
       if ((tty && since >= 1s) || since >= 30s) {
-        const std::string line = progress_.Line(Now(), duration_s_, supervisor_.restarts(), Now());
+        const std::string line =
+            progress_.Line(Now(), duration_s_, supervisor_.restarts(), Now()) + EvaluationSummary();
         if (tty) {
           std::printf("\r\033[K%s", line.c_str());
         } else {
@@ -248,6 +291,14 @@ class TrainApp : public Application {
                   "weights_latency_ms_max %.1f\n",
                   sorted[sorted.size() / 2], sorted.back());
     }
+    if (evaluator_ && evaluator_->best()) {
+      const CheckpointEvaluation& b = *evaluator_->best();
+      std::printf("best checkpoint: %s (update %lld: success %.0f%% over %d greedy episodes from seed %llu; "
+                  "every evaluation in %s)\n",
+                  evaluator_->best_checkpoint().c_str(), static_cast<long long>(b.update),
+                  100 * b.result.success_rate(), b.result.episodes,
+                  static_cast<unsigned long long>(config_.training.evaluation.seed), evaluator_->csv_path().c_str());
+    }
     std::vector<EpisodeRow> rows;
     if (ReadEpisodes(run_dir_ + "/episodes.csv", &rows).ok() && !rows.empty()) {
       if (Status s = PlotLearningCurves(rows, run_dir_); !s.ok()) {
@@ -269,6 +320,10 @@ class TrainApp : public Application {
   ProcessSupervisor supervisor_;
   ClusterProgress progress_;
   StopToken stop_;
+  std::unique_ptr<CheckpointEvaluator> evaluator_;
+  StopToken evaluation_stop_;
+  mutable std::mutex evaluation_mu_;
+  std::string evaluation_summary_;  // guarded by evaluation_mu_
   Clock::time_point start_;
   std::vector<double> latency_samples_ms_;
   double wait_fraction_sum_ = 0;
@@ -325,52 +380,27 @@ class EvalApp : public Application {
       std::fprintf(stderr, "trackgym eval: %s: %s\n", checkpoint_.c_str(), s.ToString().c_str());
       return 1;
     }
-    const learner::ModelConfig& model = trained.model_config();
-    learner::ActingPolicy policy(model, options_.seed);
+    learner::ActingPolicy policy(trained.model_config(), options_.seed);
     if (Status s = policy.LoadWeights(learner::ExportWeights(trained.online())); !s.ok()) {
       std::fprintf(stderr, "trackgym eval: %s\n", s.ToString().c_str());
       return 1;
     }
-    sim::DroneEnv env(config_.env);
-    actor::ObservationEncoder encoder(config_.env.camera.max_depth, model.use_rgb, 1);
-    actor::FrameHistory history(model);
-    int done = 0, successes = 0;
-    double steps_in_successes = 0, total_return = 0;
-    for (int e = 0; e < options_.episodes && !stop_.stopped(); ++e) {
-      sim::Observation obs = env.Reset(options_.seed + static_cast<uint64_t>(e));
-      std::optional<sim::EpisodeRecorder> recorder;
-      if (!options_.record.empty()) {
-        recorder.emplace(options_.record + "/episode_" + std::to_string(e), config_.env.camera.max_depth,
-                         1.0 / config_.env.actions.control_period_s, 4, true, false);
-        recorder->Add(obs, sim::EpisodeRecorder::StartCaption(env.Measure()), 0);
-      }
-      history.Reset(encoder.Encode(obs));
-      learner::RecurrentState state = policy.InitialState();
-      sim::StepResult step;
-      while (true) {
-        learner::ActResult act = policy.Act(history.Input(), state, options_.epsilon);
-        step = env.Step(act.action);
-        if (recorder) recorder->Add(step.observation, sim::EpisodeRecorder::StepCaption(step, act.action), step.info.step);
-        history.Push(encoder.Encode(step.observation));
-        state = act.state;
-        if (step.terminated || step.truncated) break;
-      }
-      ++done;
-      total_return += step.info.episode_return;
-      if (step.info.termination == Termination::kIntercepted) {
-        ++successes;
-        steps_in_successes += step.info.step;
-      }
-    }
-    if (done == 0) return 1;
+    EvaluationOptions evaluation;
+    evaluation.episodes = options_.episodes;
+    evaluation.seed = options_.seed;
+    evaluation.epsilon = options_.epsilon;
+    evaluation.record_dir = options_.record;
+    const EvaluationResult r = EvaluatePolicy(config_.env, trained.model_config(), &policy, evaluation,
+                                              [this] { return !stop_.stopped(); });
+    if (r.episodes == 0) return 1;
     std::printf("checkpoint %s (update %lld), %s scene, curriculum level %d, %d episodes, epsilon %.2f\n",
                 checkpoint_.c_str(), static_cast<long long>(trained.updates()), config_.env.scene.kind.c_str(),
-                config_.env.curriculum.level, done, options_.epsilon);
+                config_.env.curriculum.level, r.episodes, options_.epsilon);
     std::printf("| algorithm | success %% | mean interception steps | mean reward |\n");
     std::printf("|---|---|---|---|\n");
-    std::printf("| %s | %.1f | %s | %.1f |\n", config_.learner.algorithm.c_str(), 100.0 * successes / done,
-                successes ? std::to_string(static_cast<int>(std::lround(steps_in_successes / successes))).c_str() : "-",
-                total_return / done);
+    std::printf("| %s | %.1f | %s | %.1f |\n", config_.learner.algorithm.c_str(), 100.0 * r.success_rate(),
+                r.successes ? std::to_string(std::lround(r.mean_interception_steps())).c_str() : "-",
+                r.mean_return());
     return 0;
   }
 
@@ -434,13 +464,13 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");
   CLI11_PARSE(cli, argc, argv);
   return trackgym::RunMain("trackgym", [&] {
+    torch::set_num_threads(1);
     if (train_cmd->parsed()) {
       trackgym::InitLogging({}, "trackgym-train");
       TrainApp app(train);
       return trackgym::RunUntilShutdownSignal(app);
     }
     trackgym::InitLogging({}, "trackgym-eval");
-    torch::set_num_threads(1);
     EvalApp app(eval);
     return trackgym::RunUntilShutdownSignal(app);
   });

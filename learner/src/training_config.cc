@@ -10,6 +10,10 @@ void CurriculumSchedule::Validate() const {
   ConfigCheck(window >= 1, "window", std::to_string(window), "must be >= 1");
 }
 
+void EvaluationSchedule::Validate() const {
+  ConfigCheck(episodes >= 0 && episodes <= 100000, "episodes", std::to_string(episodes), "must be in [0, 100000]");
+}
+
 void TrainingConfig::Validate() const {
   ConfigCheck(batch_size >= 1 && batch_size <= 4096, "batch_size", std::to_string(batch_size),
               "must be in [1, 4096]");
@@ -23,6 +27,7 @@ void TrainingConfig::Validate() const {
   ConfigCheck(max_updates >= 0, "max_updates", std::to_string(max_updates), "must be >= 0");
   ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
   ValidateSection("curriculum", curriculum);
+  ValidateSection("evaluation", evaluation);
 }
 
 }  // namespace trackgym::learner

@@ -6,24 +6,15 @@
 #include <map>
 
 #include "log_guard.h"
+#include "tiny_config.h"
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/message_validation.h"
 
 namespace trackgym::actor {
 namespace {
 
-// A camera and network small enough for a unit test.
 TrackGymConfig TinyConfig() {
-  TrackGymConfig c;
-  c.env.camera.width = c.model.width = 48;
-  c.env.camera.height = c.model.height = 36;
-  c.model.conv_channels = {8, 16, 16};
-  c.model.fc_size = 32;
-  c.model.lstm_size = 16;
-  c.actor.sequence_length = 8;
-  c.actor.sequence_period = 4;
-  c.learner.burn_in = 2;
-  c.env.max_steps = 30;
+  TrackGymConfig c = testing::TinyConfig();
   c.Validate();
   return c;
 }

@@ -25,6 +25,8 @@ training:
   weights_period: 2
   checkpoint_period_s: 20
   status_period_s: 0.5
+  evaluation:
+    episodes: 3
 replay:
   status_period_s: 0.5
   table:

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,6 +18,7 @@
 #include "log_guard.h"
 #include "test_domains.h"
 #include "text_file.h"
+#include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/poll_until.h"
 #include "trackgym/common/process_status.h"
@@ -151,6 +153,12 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   ASSERT_TRUE(fs::exists(run + "/checkpoints"));
   EXPECT_FALSE(fs::is_empty(run + "/checkpoints"));
   EXPECT_FALSE(fs::is_empty(run + "/replay_checkpoints"));
+  // The final checkpoint was evaluated and kept as the best so far.
+  const auto lines = [](const std::string& text) { return std::count(text.begin(), text.end(), '\n'); };
+  const std::string evaluations = ReadTextFile(run + "/evaluations.csv");
+  EXPECT_EQ(lines(evaluations), 2) << evaluations << out;  // header + the final checkpoint
+  EXPECT_EQ(CompleteCheckpoints(run + "/best", "MANIFEST").size(), 1u);
+  EXPECT_NE(out.find("best checkpoint: " + run + "/best/checkpoint-"), std::string::npos) << out;
 
   // --resume continues from the checkpoints, not from scratch.
   auto resumed = Launch("train --resume " + run + " " + domain + " --actors 1 --duration 40s",
@@ -163,6 +171,10 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
   EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
+  // 40 s with a checkpoint every 20 s: one evaluated while training, then the final one.
+  const std::string resumed_evaluations = ReadTextFile(run + "/evaluations.csv");
+  EXPECT_GE(lines(resumed_evaluations), 4) << resumed_evaluations;
+  EXPECT_EQ(CompleteCheckpoints(run + "/best", "MANIFEST").size(), 1u);
 
   // eval prints the Table I row for the newest checkpoint.
   auto eval = Launch("eval --checkpoint " + run + " --episodes 3 --record " + tmp.path() + "/videos",
@@ -175,6 +187,13 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
       << table;
   EXPECT_NE(table.find("| double_dueling | "), std::string::npos) << table;
   EXPECT_TRUE(fs::exists(tmp.path() + "/videos/episode_0/episode.avi"));
+
+  auto best = Launch("eval --checkpoint " + run + "/best --episodes 2", tmp.path() + "/eval_best.out");
+  const auto best_code = best->Wait(120s);
+  ASSERT_TRUE(best_code.has_value());
+  const std::string best_table = ReadTextFile(tmp.path() + "/eval_best.out");
+  EXPECT_EQ(*best_code, 0) << best_table;
+  EXPECT_NE(best_table.find("checkpoint " + run + "/best/checkpoint-"), std::string::npos) << best_table;
 }
 
 }  // namespace

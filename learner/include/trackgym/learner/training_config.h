@@ -1,7 +1,8 @@
 #pragma once
 // TrainingConfig: what the learner process does around each update — batch
 // size and prefetching, weight broadcasts, checkpoints, the curriculum, and
-// when to stop (the `training` section of a run's YAML file). No LibTorch.
+// when to stop — and how the launcher evaluates checkpoints (the `training`
+// section of a run's YAML file). No LibTorch.
 
 #include <cstdint>
 #include <string>
@@ -23,6 +24,21 @@ struct CurriculumSchedule {
   void Validate() const;
 };
 
+// Greedy evaluation of each learner checkpoint while a run trains (by the
+// `trackgym train` launcher, which keeps the best one). Its seeds are kept
+// apart from `trackgym eval`'s default (1,000,000) so that a reported result
+// is not measured on the episodes that chose the checkpoint.
+struct EvaluationSchedule {
+  int episodes = 50;  // per checkpoint; 0: no evaluation while training
+  uint64_t seed = 3000000;
+
+  template <typename A> void Serialize(A* a) {
+    a->Visit("episodes", &episodes);
+    a->Visit("seed", &seed);
+  }
+  void Validate() const;
+};
+
 struct TrainingConfig {
   int batch_size = 32;            // sequences per update
   int prefetch_batches = 4;       // batches the replay server may prepare ahead
@@ -33,6 +49,7 @@ struct TrainingConfig {
   int64_t max_updates = 0;        // stop after this many updates; 0: until stopped
   double status_period_s = 1.0;
   CurriculumSchedule curriculum;
+  EvaluationSchedule evaluation;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("batch_size", &batch_size);
@@ -44,6 +61,7 @@ struct TrainingConfig {
     a->Visit("max_updates", &max_updates);
     a->Visit("status_period_s", &status_period_s);
     a->Visit("curriculum", &curriculum);
+    a->Visit("evaluation", &evaluation);
   }
   void Validate() const;
 };

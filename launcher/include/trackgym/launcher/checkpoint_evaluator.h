@@ -1,0 +1,64 @@
+#pragma once
+// CheckpointEvaluator: evaluates each new learner checkpoint of a run while
+// it trains and keeps the best one, so that what a run delivers does not
+// depend on the moment it stops (a policy can gain or lose half its success
+// rate within a few hundred updates).
+//
+// EvaluateNewest() loads the newest complete checkpoint in run_dir/checkpoints
+// when it has more updates than the last one evaluated, and plays
+// `training.evaluation.episodes` greedy episodes on seeds from
+// `training.evaluation.seed` (see EvaluationSchedule). Each evaluation is
+// appended to run_dir/evaluations.csv. One whose success rate beats every
+// earlier one (ties: the higher mean reward) is saved as
+// run_dir/best/checkpoint-<updates>, atomically, and the previous best is
+// then removed. A resumed run continues from evaluations.csv.
+//
+// Blocking for the evaluation's env steps (seconds); call from one thread.
+// Construction throws std::runtime_error for an unusable run directory.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "trackgym/common/status.h"
+#include "trackgym/config/trackgym_config.h"
+#include "trackgym/launcher/policy_evaluation.h"
+#include "trackgym/learner/r2d2_learner.h"
+
+namespace trackgym::launcher {
+
+struct CheckpointEvaluation {
+  int64_t update = 0;  // learner updates of the checkpoint
+  double time_s = 0;   // when it was evaluated, as the caller counts time
+  EvaluationResult result;
+  bool best = false;   // the best so far when it was evaluated
+};
+
+class CheckpointEvaluator {
+ public:
+  CheckpointEvaluator(const TrackGymConfig& config, std::string run_dir);
+
+  // kOk: *out is the evaluation of a new checkpoint. kNotFound: no complete
+  // checkpoint newer than the last evaluated. kUnavailable: keep_going()
+  // turned false first (nothing recorded). Other codes: the checkpoint could
+  // not be loaded (it may have been pruned meanwhile) or the best not saved.
+  Status EvaluateNewest(double time_s, const std::function<bool()>& keep_going, CheckpointEvaluation* out);
+
+  const std::optional<CheckpointEvaluation>& best() const { return best_; }
+  // The best checkpoint's directory ("" before the first evaluation).
+  std::string best_checkpoint() const;
+  std::string csv_path() const { return run_dir_ + "/evaluations.csv"; }
+
+ private:
+  void ReadPreviousEvaluations();
+  Status Append(const CheckpointEvaluation& e) const;
+
+  TrackGymConfig config_;
+  std::string run_dir_;
+  learner::R2d2Learner learner_;
+  int64_t last_update_ = -1;
+  std::optional<CheckpointEvaluation> best_;
+};
+
+}  // namespace trackgym::launcher

@@ -1,0 +1,46 @@
+#pragma once
+// Evaluation of a Q-network in its environment, in the columns of the
+// paper's Table I: success %, mean interception steps over the successful
+// episodes, mean episode reward. Episode e uses seed `seed + e`, so two
+// evaluations of one network on one config give the same numbers.
+//
+// Blocking: about a millisecond per env step on this machine's CPU (one
+// LibTorch thread). Call from one thread; it builds its own environment
+// (OSMesa context, ODE world) on that thread.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "trackgym/learner/acting_policy.h"
+#include "trackgym/learner/learner_config.h"
+#include "trackgym/sim/env_config.h"
+
+namespace trackgym::launcher {
+
+struct EvaluationOptions {
+  int episodes = 100;
+  uint64_t seed = 1000000;
+  double epsilon = 0;      // 0: greedy
+  std::string record_dir;  // one video per episode in here, unless empty
+};
+
+struct EvaluationResult {
+  int episodes = 0;
+  int successes = 0;
+  int64_t steps_in_successes = 0;
+  double total_return = 0;
+
+  double success_rate() const { return episodes ? static_cast<double>(successes) / episodes : 0.0; }
+  // NaN without a successful episode.
+  double mean_interception_steps() const;
+  double mean_return() const { return episodes ? total_return / episodes : 0.0; }
+};
+
+// Plays up to options.episodes episodes with `policy`; stops early (between
+// steps; the unfinished episode is not counted) once keep_going() is false.
+EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner::ModelConfig& model,
+                                learner::ActingPolicy* policy, const EvaluationOptions& options,
+                                const std::function<bool()>& keep_going);
+
+}  // namespace trackgym::launcher

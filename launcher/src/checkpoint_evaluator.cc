@@ -1,0 +1,110 @@
+#include "trackgym/launcher/checkpoint_evaluator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "trackgym/common/checkpoint_directory.h"
+#include "trackgym/learner/weights_blob.h"
+
+namespace trackgym::launcher {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr char kMarker[] = "MANIFEST";  // R2d2Learner::SaveCheckpoint writes it last
+constexpr char kHeader[] = "time_s,update,episodes,successes,success_rate,mean_interception_steps,mean_return,best";
+
+// Mean rewards within the CSV's precision are equal, so that a resumed run
+// compares as the first one did.
+constexpr double kReturnTolerance = 1e-5;
+
+bool Better(const EvaluationResult& a, const EvaluationResult& b) {
+  if (a.success_rate() != b.success_rate()) return a.success_rate() > b.success_rate();
+  return a.mean_return() > b.mean_return() + kReturnTolerance;
+}
+
+// The number after "checkpoint-" in a checkpoint directory's name.
+int64_t CheckpointUpdate(const std::string& path) {
+  const std::string name = fs::path(path).filename().string();
+  return std::stoll(name.substr(name.find('-') + 1));
+}
+
+}  // namespace
+
+CheckpointEvaluator::CheckpointEvaluator(const TrackGymConfig& config, std::string run_dir)
+    : config_(config), run_dir_(std::move(run_dir)), learner_(config.model, config.learner) {
+  if (!fs::is_directory(run_dir_)) throw std::runtime_error("no run directory " + run_dir_);
+  ReadPreviousEvaluations();
+}
+
+std::string CheckpointEvaluator::best_checkpoint() const {
+  return best_ ? run_dir_ + "/best/checkpoint-" + std::to_string(best_->update) : std::string();
+}
+
+void CheckpointEvaluator::ReadPreviousEvaluations() {
+  std::ifstream in(csv_path());
+  std::string line;
+  while (std::getline(in, line)) {
+    CheckpointEvaluation e;
+    double success_rate, mean_steps, mean_return;
+    int best;
+    long long update;
+    // A torn last line (the launcher killed while appending) is skipped.
+    if (std::sscanf(line.c_str(), "%lf,%lld,%d,%d,%lf,%lf,%lf,%d", &e.time_s, &update, &e.result.episodes,
+                    &e.result.successes, &success_rate, &mean_steps, &mean_return, &best) != 8) {
+      continue;
+    }
+    e.update = update;
+    e.result.total_return = mean_return * e.result.episodes;
+    e.result.steps_in_successes = std::isnan(mean_steps) ? 0 : std::llround(mean_steps * e.result.successes);
+    e.best = best != 0;
+    last_update_ = std::max(last_update_, e.update);
+    if (!best_ || Better(e.result, best_->result)) best_ = e;
+  }
+}
+
+Status CheckpointEvaluator::Append(const CheckpointEvaluation& e) const {
+  const bool fresh = !fs::exists(csv_path());
+  std::ofstream out(csv_path(), std::ios::app);
+  if (fresh) out << kHeader << '\n';
+  char row[256];
+  std::snprintf(row, sizeof(row), "%.1f,%lld,%d,%d,%.4f,%.2f,%.6f,%d\n", e.time_s, static_cast<long long>(e.update),
+                e.result.episodes, e.result.successes, e.result.success_rate(), e.result.mean_interception_steps(),
+                e.result.mean_return(), e.best ? 1 : 0);
+  out << row << std::flush;
+  return out ? Status::Ok() : Status::Internal("cannot append to " + csv_path());
+}
+
+Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bool()>& keep_going,
+                                           CheckpointEvaluation* out) {
+  const std::string newest = NewestCheckpoint(run_dir_ + "/checkpoints", kMarker);
+  // The learner names a checkpoint by its update count.
+  const int64_t update = newest.empty() ? -1 : CheckpointUpdate(newest);
+  if (update <= last_update_) return Status::NotFound("no new checkpoint");
+  if (Status s = learner_.LoadCheckpoint(newest); !s.ok()) return s;
+  learner::ActingPolicy policy(learner_.model_config(), config_.training.evaluation.seed);
+  if (Status s = policy.LoadWeights(learner::ExportWeights(learner_.online())); !s.ok()) return s;
+  EvaluationOptions options;
+  options.episodes = config_.training.evaluation.episodes;
+  options.seed = config_.training.evaluation.seed;
+  CheckpointEvaluation e;
+  e.update = update;
+  e.time_s = time_s;
+  e.result = EvaluatePolicy(config_.env, learner_.model_config(), &policy, options, keep_going);
+  if (e.result.episodes < options.episodes) return Status::Unavailable("evaluation stopped");
+  last_update_ = e.update;
+  e.best = !best_ || Better(e.result, best_->result);
+  if (e.best) {
+    const std::string best_dir = run_dir_ + "/best";
+    if (Status s = learner_.SaveCheckpoint(best_dir + "/checkpoint-" + std::to_string(e.update)); !s.ok()) return s;
+    PruneCheckpoints(best_dir, kMarker, 1);
+    best_ = e;
+  }
+  if (Status s = Append(e); !s.ok()) return s;
+  *out = e;
+  return Status::Ok();
+}
+
+}  // namespace trackgym::launcher

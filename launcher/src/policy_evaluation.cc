@@ -1,0 +1,53 @@
+#include "trackgym/launcher/policy_evaluation.h"
+
+#include <limits>
+#include <optional>
+
+#include "trackgym/actor/frame_history.h"
+#include "trackgym/actor/observation_encoder.h"
+#include "trackgym/sim/drone_env.h"
+#include "trackgym/sim/episode_recorder.h"
+
+namespace trackgym::launcher {
+
+double EvaluationResult::mean_interception_steps() const {
+  return successes ? static_cast<double>(steps_in_successes) / successes : std::numeric_limits<double>::quiet_NaN();
+}
+
+EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner::ModelConfig& model,
+                                learner::ActingPolicy* policy, const EvaluationOptions& options,
+                                const std::function<bool()>& keep_going) {
+  sim::DroneEnv env(env_config);
+  actor::ObservationEncoder encoder(env_config.camera.max_depth, model.use_rgb, 1);
+  actor::FrameHistory history(model);
+  EvaluationResult result;
+  for (int e = 0; e < options.episodes; ++e) {
+    sim::Observation obs = env.Reset(options.seed + static_cast<uint64_t>(e));
+    std::optional<sim::EpisodeRecorder> recorder;
+    if (!options.record_dir.empty()) {
+      recorder.emplace(options.record_dir + "/episode_" + std::to_string(e), env_config.camera.max_depth,
+                       1.0 / env_config.actions.control_period_s, 4, true, false);
+      recorder->Add(obs, sim::EpisodeRecorder::StartCaption(env.Measure()), 0);
+    }
+    history.Reset(encoder.Encode(obs));
+    learner::RecurrentState state = policy->InitialState();
+    sim::StepResult step;
+    do {
+      if (!keep_going()) return result;
+      learner::ActResult act = policy->Act(history.Input(), state, options.epsilon);
+      step = env.Step(act.action);
+      if (recorder) recorder->Add(step.observation, sim::EpisodeRecorder::StepCaption(step, act.action), step.info.step);
+      history.Push(encoder.Encode(step.observation));
+      state = act.state;
+    } while (!step.terminated && !step.truncated);
+    ++result.episodes;
+    result.total_return += step.info.episode_return;
+    if (step.info.termination == Termination::kIntercepted) {
+      ++result.successes;
+      result.steps_in_successes += step.info.step;
+    }
+  }
+  return result;
+}
+
+}  // namespace trackgym::launcher
