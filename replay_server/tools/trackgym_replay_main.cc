@@ -77,6 +77,7 @@ class ReplayApp : public Application {
 }  // namespace trackgym::replay
 
 int main(int argc, char** argv) {
+  trackgym::BackMallocWithHugePages(argv);
   trackgym::BlockShutdownSignals();
   trackgym::KeepFreedMemoryForReuse();
   std::string config_path;

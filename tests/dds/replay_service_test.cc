@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -11,6 +12,7 @@
 #include "log_guard.h"
 #include "message_kinds.h"
 #include "test_domains.h"
+#include "text_file.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/replay/experience_log.h"
@@ -79,6 +81,10 @@ TEST_F(ReplayServiceTest, ActorsFeedItLearnerSamplesItAndItCheckpointsOnSigterm)
       << "inserts " << Counter(last, "inserts");
   EXPECT_EQ(Counter(last, "rejected_sequences"), 4);
   EXPECT_EQ(Counter(last, "rejected: NaN or infinite reward"), 1);
+  // The server re-executed itself to back its heap with huge pages.
+  std::string environ = ReadTextFile("/proc/" + std::to_string(replay.pid()) + "/environ");
+  std::replace(environ.begin(), environ.end(), '\0', '\n');
+  EXPECT_NE(environ.find("glibc.malloc.hugetlb=1"), std::string::npos) << environ;
   for (auto& a : actors) EXPECT_EQ(a->Wait(30s), 0);
 
   // Sample three batches on credit, then send their priorities back.
