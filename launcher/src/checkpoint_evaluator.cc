@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/learner/weights_blob.h"
