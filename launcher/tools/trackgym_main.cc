@@ -161,11 +161,9 @@ class TrainApp : public Application {
                          true});
     }
     WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
-    std::thread evaluation;
-    if (evaluator_) evaluation = std::thread([this] { EvaluateWhileTraining(); });
+    if (evaluator_) evaluation_thread_ = std::thread([this] { EvaluateWhileTraining(); });
     const int code = Supervise();
-    evaluation_stop_.Stop();
-    if (evaluation.joinable()) evaluation.join();
+    StopEvaluationThread();
     Shutdown();
     if (evaluator_) {
       std::printf("evaluating the final checkpoint (%d episodes)\n", config_.training.evaluation.episodes);
@@ -178,10 +176,18 @@ class TrainApp : public Application {
     return code;
   }
 
+  // Also when run() leaves by an exception: a joinable thread must not be destroyed.
+  ~TrainApp() override { StopEvaluationThread(); }
+
   void stop() override { stop_.Stop(); }
 
  private:
   double Now() const { return Seconds(Clock::now() - start_); }
+
+  void StopEvaluationThread() {
+    evaluation_stop_.Stop();
+    if (evaluation_thread_.joinable()) evaluation_thread_.join();
+  }
 
   // Evaluates each learner checkpoint soon after it appears (one every
   // training.checkpoint_period_s), until Supervise() returns. Runs on its own
@@ -322,6 +328,7 @@ class TrainApp : public Application {
   StopToken stop_;
   std::unique_ptr<CheckpointEvaluator> evaluator_;
   StopToken evaluation_stop_;
+  std::thread evaluation_thread_;
   mutable std::mutex evaluation_mu_;
   std::string evaluation_summary_;  // guarded by evaluation_mu_
   Clock::time_point start_;
