@@ -73,6 +73,7 @@ Observation DroneEnv::ResetImpl(uint64_t seed, const Scene* scene) {
   step_ = 0;
   return_ = 0;
   done_ = false;
+  distance_ = Measure().distance;
   return Observe();
 }
 
@@ -144,6 +145,8 @@ StepResult DroneEnv::Step(int action) {
         {result.info.distance, result.info.heading_deg, result.info.altitude_gap});
     result.reward = r.shaping_scale * result.info.reward_terms.total();
   }
+  result.reward += r.progress_reward * (distance_ - result.info.distance);
+  distance_ = result.info.distance;
   return_ += result.reward;
   if (!result.terminated) {
     if (return_ <= r.return_cutoff) {

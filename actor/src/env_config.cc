@@ -121,6 +121,8 @@ void RewardConfig::Validate() const {
   ConfigCheck(return_cutoff < 0, "return_cutoff", Str(return_cutoff), "must be negative");
   ConfigCheck(shaping_scale > 0 && shaping_scale <= 1, "shaping_scale", Str(shaping_scale),
               "must be in (0, 1]");
+  ConfigCheck(progress_reward >= 0 && progress_reward <= 100, "progress_reward", Str(progress_reward),
+              "must be in [0, 100]");
 }
 
 void GeofenceConfig::Validate() const {

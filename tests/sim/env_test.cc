@@ -75,6 +75,40 @@ TEST_F(EnvTest, ShapingScaleMultipliesTheStepRewardButNotTheTerminalOnes) {
   EXPECT_EQ(last.reward, config.reward.failure_reward);
 }
 
+TEST_F(EnvTest, ProgressRewardPaysForEachMetreOfApproachOnEveryStep) {
+  EnvConfig config;
+  config.reward.shaping_scale = 0.1;
+  config.reward.progress_reward = 2.0;
+  config.curriculum.bearing_deg = 0;  // straight ahead: flying forward intercepts
+  DroneEnv env(config);
+  env.Reset(4, Scene{});
+  const double start_distance = env.Measure().distance;
+  const auto reward = MakeRewardFunction(config.reward);
+  double previous = start_distance;
+  double progress_sum = 0;
+  StepResult r;
+  do {
+    r = env.Step(static_cast<int>(Action::kForward));
+    const double progress = 2.0 * (previous - r.info.distance);
+    const double base = r.terminated ? config.reward.success_reward
+                                     : 0.1 * reward->Compute({r.info.distance, r.info.heading_deg,
+                                                              r.info.altitude_gap}).total();
+    EXPECT_NEAR(r.reward, base + progress, 1e-12) << "step " << r.info.step;
+    progress_sum += progress;
+    previous = r.info.distance;
+  } while (!r.terminated && !r.truncated);
+  ASSERT_EQ(r.info.termination, Termination::kIntercepted);
+  EXPECT_GT(r.reward, config.reward.success_reward) << "the last metre counts too";
+  EXPECT_NEAR(progress_sum, 2.0 * (start_distance - r.info.distance), 1e-9) << "telescopes";
+  EXPECT_GT(progress_sum, 2.0 * (config.curriculum.min_distance - config.reward.intercept_distance) - 1.0);
+
+  env.Reset(4, Scene{});
+  const StepResult away = env.Step(static_cast<int>(Action::kBackward));
+  EXPECT_LT(away.reward, 0.1 * reward->Compute({away.info.distance, away.info.heading_deg,
+                                                 away.info.altitude_gap}).total())
+      << "flying away is paid for";
+}
+
 TEST_F(EnvTest, ForwardActionMovesAboutSpeedTimesPeriod) {
   EnvConfig config;
   config.curriculum.min_distance = 30;  // keep the target out of reach

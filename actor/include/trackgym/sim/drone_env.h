@@ -97,6 +97,7 @@ class DroneEnv {
   int substeps_ = 1;
   int step_ = 0;
   double return_ = 0;
+  double distance_ = 0;  // to the target after the last Reset or Step, for progress_reward
   bool done_ = true;
 };
 

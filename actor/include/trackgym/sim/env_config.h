@@ -175,6 +175,12 @@ struct RewardConfig {
   // than flying on at −2 per step (≈ −200), and hovering next to the target
   // at ≈ +2 per step beats intercepting it; below ~0.4 neither pays.
   double shaping_scale = 1.0;
+  // Reward per metre the distance to the target shrank during the step, on
+  // every step (terminal ones too), so an episode's sum is
+  // progress_reward · (d_start − d_end): a potential-based shaping term (Ng,
+  // Harada & Russell 1999) that leaves the best policy unchanged and tells
+  // the agent early which way the target is. 0 = the paper.
+  double progress_reward = 0.0;
   template <typename A> void Serialize(A* a) {
     a->Visit("kind", &kind);
     a->Visit("phi", &phi);
@@ -185,6 +191,7 @@ struct RewardConfig {
     a->Visit("failure_reward", &failure_reward);
     a->Visit("return_cutoff", &return_cutoff);
     a->Visit("shaping_scale", &shaping_scale);
+    a->Visit("progress_reward", &progress_reward);
   }
   void Validate() const;
 };
