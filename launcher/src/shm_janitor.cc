@@ -12,7 +12,7 @@ std::set<std::string> FastDdsShmFiles(const std::string& shm_dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(shm_dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("fastrtps_", 0) == 0) names.insert(name);
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0) names.insert(name);
   }
   return names;
 }

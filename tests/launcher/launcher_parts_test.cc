@@ -118,10 +118,11 @@ TEST(ShmJanitorTest, RemovesOnlyNewFilesThatNoProcessHoldsOpen) {
   EXPECT_EQ(before, (std::set<std::string>{"fastrtps_old"}));
   touch("fastrtps_orphan");
   touch("fastrtps_port7413");
+  touch("sem.fastrtps_port7413_mutex");
   touch("fastrtps_in_use");
   const int held = ::open((dir.path() + "/fastrtps_in_use").c_str(), O_RDONLY);
   ASSERT_GE(held, 0);
-  EXPECT_EQ(RemoveOrphanedShm(before, dir.path()), 2);
+  EXPECT_EQ(RemoveOrphanedShm(before, dir.path()), 3);
   ::close(held);
   EXPECT_EQ(FastDdsShmFiles(dir.path()), (std::set<std::string>{"fastrtps_old", "fastrtps_in_use"}));
   EXPECT_TRUE(std::filesystem::exists(dir.path() + "/unrelated"));

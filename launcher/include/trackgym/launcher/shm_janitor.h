@@ -1,6 +1,7 @@
 #pragma once
-// Fast DDS shared-memory files (/dev/shm/fastrtps_*) are removed by a process
-// that exits cleanly, but not by one that was killed (SIGKILL, crash). After
+// Fast DDS shared-memory files (/dev/shm/fastrtps_*, and the named semaphores
+// that lock its ports, /dev/shm/sem.fastrtps_port*_mutex) are removed by a
+// process that exits cleanly, but not by one that was killed (SIGKILL, crash). After
 // a run, the launcher removes the files that appeared during the run and that
 // no live process still has open or mapped. O(processes × their maps).
 
