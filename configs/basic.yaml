@@ -39,6 +39,11 @@ actor:
   # With the launcher's default 2 actors, Ape-X's alpha of 7 gives ε = 0.4
   # and 0.0007; alpha 3 gives 0.4 and 0.026.
   apex_alpha: 3
+  # εz-greedy: an exploratory action is held for 1–10 steps (P(n) ∝ n^−2).
+  # One-step ε-greedy almost never chains the 2–3 turns (15° each) that bring
+  # a target 30–45° off the heading ahead, so the policy stayed at flying
+  # forward (docs/results.md).
+  exploration_max_duration: 10
 replay:
   table:
     # ~4 minutes of experience at this machine's rate, so that what is

@@ -12,6 +12,7 @@ add_library(trackgym_learning STATIC
   src/acting_policy.cc
   src/batch_builder.cc
   src/curriculum_tracker.cc
+  src/exploration.cc
   src/learner_checkpoint.cc
   src/observation_tensors.cc
   src/q_network.cc

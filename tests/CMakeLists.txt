@@ -51,6 +51,7 @@ gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIE
 # Learning-core tests (real LibTorch).
 add_executable(learner_tests
   learner/curriculum_tracker_test.cc
+  learner/exploration_test.cc
   learner/learner_test.cc
   learner/memory_task_test.cc
   learner/network_test.cc

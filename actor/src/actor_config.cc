@@ -19,6 +19,10 @@ void ActorConfig::Validate() const {
               "must be in [0, 1]");
   ConfigCheck(epsilon_decay_steps >= 1, "epsilon_decay_steps", std::to_string(epsilon_decay_steps),
               "must be >= 1");
+  ConfigCheck(exploration_max_duration >= 1 && exploration_max_duration <= 10000, "exploration_max_duration",
+              std::to_string(exploration_max_duration), "must be in [1, 10000]");
+  ConfigCheck(exploration_duration_exponent > 0, "exploration_duration_exponent",
+              std::to_string(exploration_duration_exponent), "must be > 0");
   ConfigCheck(wait_for_weights_s >= 0, "wait_for_weights_s", std::to_string(wait_for_weights_s), "must be >= 0");
   ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
   ConfigCheck(zstd_level >= 1 && zstd_level <= 19, "zstd_level", std::to_string(zstd_level), "must be in [1, 19]");

@@ -44,7 +44,8 @@ learner::ModelConfig ActingModel(const TrackGymConfig& config) {
 EpisodeRunner::EpisodeRunner(const TrackGymConfig& config, int actor_id, uint64_t policy_seed)
     : model_(ActingModel(config)),
       env_(config.env),
-      policy_(model_, policy_seed),
+      policy_(model_, policy_seed,
+              {config.actor.exploration_max_duration, config.actor.exploration_duration_exponent}),
       encoder_(config.env.camera.max_depth, model_.use_rgb, config.actor.zstd_level),
       history_(model_),
       builder_(BuilderConfig(config, model_, actor_id)) {}
@@ -54,6 +55,7 @@ std::optional<sim::StepResult> EpisodeRunner::Run(uint64_t episode_id, uint64_t 
   EncodedObservation observation = encoder_.Encode(env_.Reset(seed));
   history_.Reset(observation);
   learner::RecurrentState state = policy_.InitialState();
+  policy_.BeginEpisode();
   builder_.Begin(episode_id, std::move(observation), Flatten(state));
   while (true) {
     const uint64_t weights_version = hooks.before_act();

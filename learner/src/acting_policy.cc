@@ -2,7 +2,8 @@
 
 namespace trackgym::learner {
 
-ActingPolicy::ActingPolicy(const ModelConfig& model, uint64_t seed) : network_(model), rng_(seed) {
+ActingPolicy::ActingPolicy(const ModelConfig& model, uint64_t seed, const ExplorationOptions& exploration)
+    : network_(model), exploration_(exploration, seed) {
   network_->eval();
 }
 
@@ -13,13 +14,10 @@ ActResult ActingPolicy::Act(const NetworkInput& observation, const RecurrentStat
   ActResult result;
   result.q_values.assign(q_row.data_ptr<float>(), q_row.data_ptr<float>() + q_row.numel());
   result.state = next;
-  const double draw = std::uniform_real_distribution<double>(0, 1)(rng_);
-  if (draw < epsilon) {
-    result.greedy = false;
-    result.action = static_cast<int>(rng_() % result.q_values.size());
-  } else {
-    result.action = static_cast<int>(q_row.argmax().item<int64_t>());
-  }
+  bool random = false;
+  result.action = exploration_.Choose(static_cast<int>(q_row.argmax().item<int64_t>()),
+                                      static_cast<int>(result.q_values.size()), epsilon, &random);
+  result.greedy = !random;
   return result;
 }
 

@@ -74,5 +74,36 @@ TEST_F(EpisodeRunnerTest, HooksEndAnEpisodeEarly) {
   EXPECT_TRUE(runner.Run(3, 7, 1.0, EpisodeHooks{}).has_value()) << "the runner is reusable after an early stop";
 }
 
+// Fraction of steps that repeat the previous step's action, over `episodes`
+// episodes acted at ε = 1.
+double RepeatedActionFraction(const TrackGymConfig& config, int episodes) {
+  EpisodeRunner runner(config, 0, 5);
+  int repeats = 0, pairs = 0;
+  for (int e = 0; e < episodes; ++e) {
+    std::map<uint32_t, int> actions;  // episode step -> action
+    EpisodeHooks hooks;
+    hooks.publish = [&](std::vector<msg::Sequence>&& completed) {
+      for (const auto& s : completed) {
+        for (uint32_t t = 0; t < s.num_steps(); ++t) actions[s.first_step() + t] = s.actions()[t];
+      }
+      return true;
+    };
+    EXPECT_TRUE(runner.Run(static_cast<uint64_t>(e), 100 + static_cast<uint64_t>(e), 1.0, hooks).has_value());
+    for (auto it = std::next(actions.begin()); it != actions.end(); ++it) {
+      ++pairs;
+      repeats += it->second == std::prev(it)->second;
+    }
+  }
+  return static_cast<double>(repeats) / pairs;
+}
+
+TEST_F(EpisodeRunnerTest, ExtendedExplorationHoldsRandomActions) {
+  TrackGymConfig config = TinyConfig();
+  EXPECT_NEAR(RepeatedActionFraction(config, 8), 1.0 / 6, 0.1) << "ε-greedy: independent draws";
+  config.actor.exploration_max_duration = 10;
+  config.actor.exploration_duration_exponent = 0.5;  // mean run 4.5 steps
+  EXPECT_GT(RepeatedActionFraction(config, 8), 0.6) << "εz-greedy: runs of one action";
+}
+
 }  // namespace
 }  // namespace trackgym::actor

@@ -21,6 +21,10 @@ struct ActorConfig {
   double epsilon_start = 1.0;
   double epsilon_end = 0.05;
   int64_t epsilon_decay_steps = 50000;
+  // εz-greedy (Dabney et al. 2021): an exploratory action is held for
+  // n ~ zeta(exploration_duration_exponent) steps, n <= this; 1 = ε-greedy.
+  int exploration_max_duration = 1;
+  double exploration_duration_exponent = 2.0;
   double wait_for_weights_s = 120;  // before the first episode; then act on what arrived
   double status_period_s = 1.0;
   uint64_t seed = 1;                // actor i seeds its episodes from seed and i
@@ -35,6 +39,8 @@ struct ActorConfig {
     a->Visit("epsilon_start", &epsilon_start);
     a->Visit("epsilon_end", &epsilon_end);
     a->Visit("epsilon_decay_steps", &epsilon_decay_steps);
+    a->Visit("exploration_max_duration", &exploration_max_duration);
+    a->Visit("exploration_duration_exponent", &exploration_duration_exponent);
     a->Visit("wait_for_weights_s", &wait_for_weights_s);
     a->Visit("status_period_s", &status_period_s);
     a->Visit("seed", &seed);

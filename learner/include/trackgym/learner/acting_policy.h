@@ -1,13 +1,14 @@
 #pragma once
-// ActingPolicy: an actor's local copy of the Q-network and its epsilon-greedy
-// choice of action, one observation at a time (batch 1). Call from one
-// thread; set torch::set_num_threads(1) in an actor process.
+// ActingPolicy: an actor's local copy of the Q-network and its exploring
+// choice of action (ε-greedy or εz-greedy, see exploration.h), one
+// observation at a time (batch 1). Call from one thread; set
+// torch::set_num_threads(1) in an actor process.
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "trackgym/common/status.h"
+#include "trackgym/learner/exploration.h"
 #include "trackgym/learner/q_network.h"
 #include "trackgym/learner/weights_blob.h"
 
@@ -15,17 +16,19 @@ namespace trackgym::learner {
 
 struct ActResult {
   int action = 0;
-  bool greedy = true;           // false: the epsilon draw chose at random
+  bool greedy = true;           // false: exploration chose the action
   std::vector<float> q_values;  // one per action
   RecurrentState state;         // after this observation
 };
 
 class ActingPolicy {
  public:
-  ActingPolicy(const ModelConfig& model, uint64_t seed);
+  ActingPolicy(const ModelConfig& model, uint64_t seed, const ExplorationOptions& exploration = {});
 
   Status LoadWeights(const WeightsBlob& blob) { return ImportWeights(blob, network_); }
   RecurrentState InitialState() const { return network_->InitialState(1); }
+  // At each episode start: ends an exploratory run of held actions.
+  void BeginEpisode() { exploration_.Reset(); }
 
   // `observation`: one observation with its frame history — depth [1, K, H, W],
   // rgb [1, K, 3, H, W], vector [1, 1, V] (see QNetwork).
@@ -35,7 +38,7 @@ class ActingPolicy {
 
  private:
   QNetwork network_;
-  std::mt19937_64 rng_;
+  Exploration exploration_;
 };
 
 }  // namespace trackgym::learner
