@@ -22,8 +22,9 @@ env:
     # flying on at −2 per step, and hovering next to the target better than
     # intercepting it; at 0.1 the terminal rewards decide.
     shaping_scale: 0.1
-    # 1 per metre of approach (potential-based, so the best policy is the
-    # same): says which way the target is long before the +100 does.
+    # 1 per metre of approach (potential-based: sums to d_start − d_end, so
+    # it pays for nothing but approaching); says which way the target is
+    # long before the +100 does.
     progress_reward: 1.0
   # A successful interception takes ~12 steps here; 100 steps bound a lost one.
   max_steps: 100

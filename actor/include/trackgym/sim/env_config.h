@@ -177,9 +177,10 @@ struct RewardConfig {
   double shaping_scale = 1.0;
   // Reward per metre the distance to the target shrank during the step, on
   // every step (terminal ones too), so an episode's sum is
-  // progress_reward · (d_start − d_end): a potential-based shaping term (Ng,
-  // Harada & Russell 1999) that leaves the best policy unchanged and tells
-  // the agent early which way the target is. 0 = the paper.
+  // progress_reward · (d_start − d_end): potential-based shaping (Ng, Harada
+  // & Russell 1999; Φ = −d, undiscounted, so at γ < 1 it also pulls gently
+  // towards the target) that pays for nothing but approaching and tells the
+  // agent early which way the target is. 0 = the paper.
   double progress_reward = 0.0;
   template <typename A> void Serialize(A* a) {
     a->Visit("kind", &kind);
