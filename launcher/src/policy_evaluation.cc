@@ -42,6 +42,7 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner:
     } while (!step.terminated && !step.truncated);
     ++result.episodes;
     result.total_return += step.info.episode_return;
+    ++result.endings[static_cast<size_t>(step.info.termination)];
     if (step.info.termination == Termination::kIntercepted) {
       ++result.successes;
       result.steps_in_successes += step.info.step;

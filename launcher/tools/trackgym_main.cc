@@ -408,6 +408,12 @@ class EvalApp : public Application {
     std::printf("| %s | %.1f | %s | %.1f |\n", config_.learner.algorithm.c_str(), 100.0 * r.success_rate(),
                 r.successes ? std::to_string(std::lround(r.mean_interception_steps())).c_str() : "-",
                 r.mean_return());
+    std::string endings;
+    for (uint8_t t = 1; t <= kMaxTermination; ++t) {
+      const auto how = static_cast<Termination>(t);
+      endings += std::string(endings.empty() ? "" : ", ") + TerminationName(how) + " " + std::to_string(r.ended(how));
+    }
+    std::printf("episodes ended by: %s\n", endings.c_str());
     return 0;
   }
 

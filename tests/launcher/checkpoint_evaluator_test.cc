@@ -66,7 +66,7 @@ class CheckpointEvaluatorTest : public testing::TrackGymTest {
   fs::path run_dir_;
 };
 
-TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumns) {
+TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAndEndings) {
   const TrackGymConfig config = TinyConfig();
   learner::R2d2Learner forward = AlwaysLearner(config, sim::Action::kForward);
   EvaluationOptions options;
@@ -80,10 +80,18 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumns) {
   }
   EXPECT_EQ(results[0].episodes, 3);
   EXPECT_EQ(results[0].successes, 3) << "flying forward intercepts a target straight ahead";
+  EXPECT_EQ(results[0].ended(Termination::kIntercepted), 3);
   EXPECT_GT(results[0].mean_interception_steps(), 1);
   EXPECT_LT(results[0].mean_interception_steps(), config.env.max_steps);
   EXPECT_EQ(results[0].steps_in_successes, results[1].steps_in_successes);
   EXPECT_DOUBLE_EQ(results[0].total_return, results[1].total_return);
+
+  learner::R2d2Learner up = AlwaysLearner(config, sim::Action::kUp);
+  learner::ActingPolicy climbing(config.model, 1);
+  ASSERT_TRUE(climbing.LoadWeights(learner::ExportWeights(up.online())).ok());
+  const EvaluationResult climbed = EvaluatePolicy(config.env, config.model, &climbing, options, [] { return true; });
+  EXPECT_EQ(climbed.successes, 0);
+  EXPECT_EQ(climbed.ended(Termination::kTimeLimit), 3) << "30 steps of climbing stay below the 100 m ceiling";
 
   learner::ActingPolicy policy(config.model, 1);
   int steps = 0;

@@ -8,10 +8,12 @@
 // LibTorch thread). Call from one thread; it builds its own environment
 // (OSMesa context, ODE world) on that thread.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
 
+#include "trackgym/common/wire_enums.h"
 #include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/sim/env_config.h"
@@ -30,7 +32,10 @@ struct EvaluationResult {
   int successes = 0;
   int64_t steps_in_successes = 0;
   double total_return = 0;
+  // Episodes by how they ended (indexed by Termination): why the failures failed.
+  std::array<int, kMaxTermination + 1> endings{};
 
+  int ended(Termination how) const { return endings[static_cast<size_t>(how)]; }
   double success_rate() const { return episodes ? static_cast<double>(successes) / episodes : 0.0; }
   // NaN without a successful episode.
   double mean_interception_steps() const;
