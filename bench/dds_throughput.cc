@@ -2,7 +2,11 @@
 // this machine: N writer processes → 1 reader, RELIABLE KEEP_ALL (the
 // experience profile), validation on, as the replay server will receive.
 //
-//   dds_throughput [--writers 2] [--messages 5000] [--frame-side 25x75] [--domain 200]
+//   dds_throughput [--writers 2] [--messages 5000] [--height 25] [--width 75] [--zstd] [--domain 200]
+//
+// Frames are random pixels (incompressible), sent raw or, with --zstd,
+// zstd-coded by the writer as actors send them (same size: zstd cannot
+// shrink them).
 //
 // Prints messages/s, MB/s and how many messages were lost (must be 0).
 
@@ -37,6 +41,7 @@ struct Options {
   int steps = 4;
   uint16_t height = 25;
   uint16_t width = 75;
+  bool zstd = false;
   int writer_seed = -1;  // >= 0: this process is a writer
 };
 
@@ -51,7 +56,7 @@ trackgym::testing::SequenceShape Shape(const Options& o) {
   shape.num_steps = static_cast<uint32_t>(o.steps);
   shape.height = o.height;
   shape.width = o.width;
-  shape.zstd = false;
+  shape.zstd = o.zstd;
   return shape;
 }
 
@@ -75,6 +80,7 @@ pid_t SpawnWriter(const char* self, const Options& o, int seed) {
                                 "--steps",       std::to_string(o.steps),
                                 "--height",      std::to_string(o.height),
                                 "--width",       std::to_string(o.width)};
+  if (o.zstd) args.push_back("--zstd");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -128,6 +134,7 @@ int main(int argc, char** argv) {
   cli.add_option("--steps", o.steps, "steps per sequence")->check(CLI::Range(1, 1024));
   cli.add_option("--height", o.height, "frame height");
   cli.add_option("--width", o.width, "frame width");
+  cli.add_flag("--zstd", o.zstd, "zstd-coded frames (as actors send them) instead of raw");
   cli.add_option("--writer-seed", o.writer_seed)->group("");  // internal: writer role
   CLI11_PARSE(cli, argc, argv);
   trackgym::LoggingConfig logging;

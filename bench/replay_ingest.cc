@@ -4,7 +4,11 @@
 // transport with validation — and (b) a trackgym-replay process (validation
 // + table insert). Prints both rates and their ratio.
 //
-//   replay_ingest [--writers 2] [--messages 3000] [--table-steps 100000]
+//   replay_ingest [--writers 2] [--messages 3000] [--table-steps 100000] [--zstd]
+//
+// Raw frames (the default) make the server compress every frame it keeps;
+// --zstd sends them zstd-coded as actors do, so the server stores them as
+// they come.
 
 #include <CLI/CLI.hpp>
 #include <signal.h>
@@ -32,9 +36,10 @@ double Counter(const trackgym::msg::ProcessStatus& s, const std::string& name) {
 }
 
 // Runs dds_throughput (raw) and returns its messages/s line's value.
-double RawRate(int writers, int messages) {
+double RawRate(int writers, int messages, bool zstd) {
   const std::string command = std::string(DDS_THROUGHPUT_PATH) + " --domain 201 --writers " +
-                              std::to_string(writers) + " --messages " + std::to_string(messages);
+                              std::to_string(writers) + " --messages " + std::to_string(messages) +
+                              (zstd ? " --zstd" : "");
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   char line[512];
   double rate = 0;
@@ -44,7 +49,7 @@ double RawRate(int writers, int messages) {
   return rate;
 }
 
-double ReplayRate(int writers, int messages, int64_t table_steps) {
+double ReplayRate(int writers, int messages, int64_t table_steps, bool zstd) {
   const int domain = 202;
   ChildProcess replay({REPLAY_SERVER_PATH, "--set", "transport.domain_id=" + std::to_string(domain), "--set",
                        "replay.table.error_buffer=1e12", "--set", "replay.status_period_s=0.05", "--set",
@@ -59,9 +64,11 @@ double ReplayRate(int writers, int messages, int64_t table_steps) {
   }
   std::vector<std::unique_ptr<ChildProcess>> senders;
   for (int w = 0; w < writers; ++w) {
-    senders.push_back(std::make_unique<ChildProcess>(std::vector<std::string>{
-        DDS_THROUGHPUT_PATH, "--writer-seed", std::to_string(w + 1), "--messages", std::to_string(messages),
-        "--domain", std::to_string(domain)}));
+    std::vector<std::string> args{DDS_THROUGHPUT_PATH, "--writer-seed", std::to_string(w + 1),
+                                  "--messages",        std::to_string(messages), "--domain",
+                                  std::to_string(domain)};
+    if (zstd) args.push_back("--zstd");
+    senders.push_back(std::make_unique<ChildProcess>(args));
   }
   const double total = static_cast<double>(writers) * messages;
   std::chrono::steady_clock::time_point first{};
@@ -86,19 +93,22 @@ double ReplayRate(int writers, int messages, int64_t table_steps) {
 int main(int argc, char** argv) {
   int writers = 2, messages = 3000;
   int64_t table_steps = 100000;
+  bool zstd = false;
   CLI::App cli("trackgym-replay ingest over DDS vs raw Fast DDS");
   cli.add_option("--writers", writers)->check(CLI::Range(1, 8));
   cli.add_option("--messages", messages, "per writer")->check(CLI::PositiveNumber);
   cli.add_option("--table-steps", table_steps, "replay capacity; small = the table is full and evicting");
+  cli.add_flag("--zstd", zstd, "zstd-coded frames, as actors send them (default: raw, the server compresses)");
   CLI11_PARSE(cli, argc, argv);
   trackgym::LoggingConfig logging;
   logging.level = "warn";
   trackgym::InitLogging(logging, "replay_ingest");
-  const double raw = RawRate(writers, messages);
-  const double replay = ReplayRate(writers, messages, table_steps);
-  std::printf("%d writers x %d messages of ~60 KB (58.6 KB of frames)\n", writers, messages);
+  const double raw = RawRate(writers, messages, zstd);
+  const double replay = ReplayRate(writers, messages, table_steps, zstd);
+  std::printf("%d writers x %d messages of ~60 KB (58.6 KB of %s frames)\n", writers, messages,
+              zstd ? "zstd-coded" : "raw");
   std::printf("  raw Fast DDS reader   %8.0f messages/s\n", raw);
-  std::printf("  trackgym-replay       %8.0f messages/s (validated, zstd, inserted)\n", replay);
+  std::printf("  trackgym-replay       %8.0f messages/s (validated, stored zstd, inserted)\n", replay);
   std::printf("  ratio                 %8.2f\n", raw > 0 ? replay / raw : 0.0);
   return 0;
 }
