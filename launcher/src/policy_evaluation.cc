@@ -26,7 +26,7 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner:
     std::optional<sim::EpisodeRecorder> recorder;
     if (!options.record_dir.empty()) {
       recorder.emplace(options.record_dir + "/episode_" + std::to_string(e), env_config.camera.max_depth,
-                       1.0 / env_config.actions.control_period_s, 4, true, false);
+                       1.0 / env_config.actions.control_period_s, 4, true, options.record_frames);
       recorder->Add(obs, sim::EpisodeRecorder::StartCaption(env.Measure()), 0);
     }
     history.Reset(encoder.Encode(obs));

@@ -2,7 +2,7 @@
 //
 //   trackgym train --config configs/basic.yaml [--actors N] [--duration 30m] [--run-dir DIR] [--set k=v]
 //   trackgym train --resume DIR [--duration 30m]
-//   trackgym eval  --checkpoint RUN_OR_CHECKPOINT [--env complex] [--episodes 100] [--level L] [--record DIR]
+//   trackgym eval  --checkpoint RUN_OR_CHECKPOINT [--env complex] [--episodes 100] [--level L] [--record DIR [--frames]]
 //   trackgym play  --log DIR [--rate R] ...      (runs trackgym-play)
 //
 // train starts a replay server, a learner and N actors on this machine, keeps
@@ -347,6 +347,7 @@ struct EvalOptions {
   double epsilon = 0.0;
   uint64_t seed = 1000000;  // far from the actors' seeds
   std::string record;
+  bool frames = false;      // with --record: also every step as a PNG
 };
 
 // A checkpoint-N directory, or a checkpoints/ directory, or a run directory.
@@ -397,6 +398,7 @@ class EvalApp : public Application {
     evaluation.seed = options_.seed;
     evaluation.epsilon = options_.epsilon;
     evaluation.record_dir = options_.record;
+    evaluation.record_frames = options_.frames;
     const EvaluationResult r = EvaluatePolicy(config_.env, trained.model_config(), &policy, evaluation,
                                               [this] { return !stop_.stopped(); });
     if (r.episodes == 0) return 1;
@@ -474,7 +476,8 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--level", eval.level, "curriculum level (default: the config's env.curriculum.level)");
   eval_cmd->add_option("--epsilon", eval.epsilon, "exploration while evaluating")->check(CLI::Range(0.0, 1.0));
   eval_cmd->add_option("--seed", eval.seed, "seed of the first episode (then +1)")->capture_default_str();
-  eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");
+  auto* record = eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");
+  eval_cmd->add_flag("--frames", eval.frames, "with --record: also write every step as a PNG")->needs(record);
   CLI11_PARSE(cli, argc, argv);
   return trackgym::RunMain("trackgym", [&] {
     torch::set_num_threads(1);

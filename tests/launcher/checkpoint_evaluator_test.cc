@@ -100,6 +100,28 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   EXPECT_EQ(stopped.episodes, 0) << "an episode cut short is not counted";
 }
 
+TEST_F(CheckpointEvaluatorTest, RecordsAVideoAndAPngPerStepOfEachEpisode) {
+  const TrackGymConfig config = TinyConfig();
+  learner::R2d2Learner forward = AlwaysLearner(config, sim::Action::kForward);
+  learner::ActingPolicy policy(config.model, 1);
+  ASSERT_TRUE(policy.LoadWeights(learner::ExportWeights(forward.online())).ok());
+  EvaluationOptions options;
+  options.episodes = 2;
+  options.record_dir = (run_dir_ / "recorded").string();
+  options.record_frames = true;
+  const EvaluationResult r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
+  ASSERT_EQ(r.successes, 2);
+  int64_t pngs = 0;
+  for (int e = 0; e < 2; ++e) {
+    const fs::path dir = run_dir_ / "recorded" / ("episode_" + std::to_string(e));
+    ASSERT_TRUE(fs::exists(dir / "episode.avi")) << dir;
+    EXPECT_GT(fs::file_size(dir / "episode.avi"), 1000u);
+    EXPECT_TRUE(fs::exists(dir / "frame_000.png")) << "the first observation, before any step";
+    for (const auto& f : fs::directory_iterator(dir)) pngs += f.path().extension() == ".png";
+  }
+  EXPECT_EQ(pngs, r.steps_in_successes + 2) << "one frame per step plus each episode's first observation";
+}
+
 TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluated) {
   const TrackGymConfig config = TinyConfig();
   ASSERT_TRUE(AlwaysLearner(config, sim::Action::kUp).SaveCheckpoint(Checkpoint(10)).ok());

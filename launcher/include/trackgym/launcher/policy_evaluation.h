@@ -25,6 +25,7 @@ struct EvaluationOptions {
   uint64_t seed = 1000000;
   double epsilon = 0;      // 0: greedy
   std::string record_dir;  // one video per episode in here, unless empty
+  bool record_frames = false;  // and every step as a PNG beside it
 };
 
 struct EvaluationResult {
