@@ -47,9 +47,10 @@ actor:
   exploration_max_duration: 10
 replay:
   table:
-    # ~4 minutes of experience at this machine's rate, so that what is
-    # learned from follows the policy.
-    max_steps: 30000
+    # ~12 minutes of experience at this machine's rate (~140 steps/s). With
+    # 4 minutes (30,000), one of two runs met the goal and the other forgot
+    # what it had learned (docs/results.md, runs 4–6).
+    max_steps: 100000
     min_size_to_sample: 200
 training:
   curriculum:
