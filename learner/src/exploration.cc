@@ -25,7 +25,7 @@ std::discrete_distribution<int> ZetaDurations(const ExplorationOptions& options)
 }  // namespace
 
 Exploration::Exploration(const ExplorationOptions& options, uint64_t seed)
-    : rng_(seed), duration_minus_one_(ZetaDurations(options)), extended_(options.max_duration > 1) {}
+    : rng_(seed), duration_minus_one_(ZetaDurations(options)) {}
 
 int Exploration::Choose(int greedy_action, int num_actions, double epsilon, bool* random) {
   *random = false;
@@ -39,7 +39,7 @@ int Exploration::Choose(int greedy_action, int num_actions, double epsilon, bool
   if (draw >= epsilon) return greedy_action;
   *random = true;
   held_action_ = static_cast<int>(rng_() % static_cast<uint64_t>(num_actions));
-  if (extended_) remaining_ = duration_minus_one_(rng_);
+  remaining_ = duration_minus_one_(rng_);
   return held_action_;
 }
 

@@ -34,7 +34,6 @@ class Exploration {
  private:
   std::mt19937_64 rng_;
   std::discrete_distribution<int> duration_minus_one_;  // n − 1
-  bool extended_;
   int held_action_ = 0;
   int remaining_ = 0;  // steps the held action still has after this one
 };
