@@ -13,7 +13,13 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr char kMarker[] = "MANIFEST";  // R2d2Learner::SaveCheckpoint writes it last
-constexpr char kHeader[] = "time_s,update,episodes,successes,success_rate,mean_interception_steps,mean_return,best";
+// The last four columns count the failures by how they ended; runs before
+// they were added have only the first eight.
+constexpr char kHeader[] =
+    "time_s,update,episodes,successes,success_rate,mean_interception_steps,mean_return,best,"
+    "collision,geofence,return_cutoff,time_limit";
+constexpr int kColumns = 12;
+constexpr int kColumnsWithoutEndings = 8;
 
 // Mean rewards within the CSV's precision are equal, so that a resumed run
 // compares as the first one did.
@@ -50,14 +56,17 @@ void CheckpointEvaluator::ReadPreviousEvaluations() {
     double success_rate, mean_steps, mean_return;
     int best;
     long long update;
+    auto& ended = e.result.endings;
+    const int columns = std::sscanf(
+        line.c_str(), "%lf,%lld,%d,%d,%lf,%lf,%lf,%d,%d,%d,%d,%d", &e.time_s, &update, &e.result.episodes,
+        &ended[static_cast<size_t>(Termination::kIntercepted)], &success_rate, &mean_steps, &mean_return, &best,
+        &ended[static_cast<size_t>(Termination::kCollision)], &ended[static_cast<size_t>(Termination::kGeofence)],
+        &ended[static_cast<size_t>(Termination::kReturnCutoff)], &ended[static_cast<size_t>(Termination::kTimeLimit)]);
     // A torn last line (the launcher killed while appending) is skipped.
-    if (std::sscanf(line.c_str(), "%lf,%lld,%d,%d,%lf,%lf,%lf,%d", &e.time_s, &update, &e.result.episodes,
-                    &e.result.successes, &success_rate, &mean_steps, &mean_return, &best) != 8) {
-      continue;
-    }
+    if (columns != kColumns && columns != kColumnsWithoutEndings) continue;
     e.update = update;
     e.result.total_return = mean_return * e.result.episodes;
-    e.result.steps_in_successes = std::isnan(mean_steps) ? 0 : std::llround(mean_steps * e.result.successes);
+    e.result.steps_in_successes = std::isnan(mean_steps) ? 0 : std::llround(mean_steps * e.result.successes());
     e.best = best != 0;
     last_update_ = std::max(last_update_, e.update);
     if (!best_ || Better(e.result, best_->result)) best_ = e;
@@ -69,9 +78,11 @@ Status CheckpointEvaluator::Append(const CheckpointEvaluation& e) const {
   std::ofstream out(csv_path(), std::ios::app);
   if (fresh) out << kHeader << '\n';
   char row[256];
-  std::snprintf(row, sizeof(row), "%.1f,%lld,%d,%d,%.4f,%.2f,%.6f,%d\n", e.time_s, static_cast<long long>(e.update),
-                e.result.episodes, e.result.successes, e.result.success_rate(), e.result.mean_interception_steps(),
-                e.result.mean_return(), e.best ? 1 : 0);
+  const EvaluationResult& r = e.result;
+  std::snprintf(row, sizeof(row), "%.1f,%lld,%d,%d,%.4f,%.2f,%.6f,%d,%d,%d,%d,%d\n", e.time_s,
+                static_cast<long long>(e.update), r.episodes, r.successes(), r.success_rate(),
+                r.mean_interception_steps(), r.mean_return(), e.best ? 1 : 0, r.ended(Termination::kCollision),
+                r.ended(Termination::kGeofence), r.ended(Termination::kReturnCutoff), r.ended(Termination::kTimeLimit));
   out << row << std::flush;
   return out ? Status::Ok() : Status::Internal("cannot append to " + csv_path());
 }

@@ -11,7 +11,7 @@
 namespace trackgym::launcher {
 
 double EvaluationResult::mean_interception_steps() const {
-  return successes ? static_cast<double>(steps_in_successes) / successes : std::numeric_limits<double>::quiet_NaN();
+  return successes() ? static_cast<double>(steps_in_successes) / successes() : std::numeric_limits<double>::quiet_NaN();
 }
 
 EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner::ModelConfig& model,
@@ -43,10 +43,7 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner:
     ++result.episodes;
     result.total_return += step.info.episode_return;
     ++result.endings[static_cast<size_t>(step.info.termination)];
-    if (step.info.termination == Termination::kIntercepted) {
-      ++result.successes;
-      result.steps_in_successes += step.info.step;
-    }
+    if (step.info.termination == Termination::kIntercepted) result.steps_in_successes += step.info.step;
   }
   return result;
 }

@@ -408,7 +408,7 @@ class EvalApp : public Application {
     std::printf("| algorithm | success %% | mean interception steps | mean reward |\n");
     std::printf("|---|---|---|---|\n");
     std::printf("| %s | %.1f | %s | %.1f |\n", config_.learner.algorithm.c_str(), 100.0 * r.success_rate(),
-                r.successes ? std::to_string(std::lround(r.mean_interception_steps())).c_str() : "-",
+                r.successes() ? std::to_string(std::lround(r.mean_interception_steps())).c_str() : "-",
                 r.mean_return());
     std::string endings;
     for (uint8_t t = 1; t <= kMaxTermination; ++t) {

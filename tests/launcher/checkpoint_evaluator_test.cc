@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "log_guard.h"
 #include "text_file.h"
@@ -79,7 +80,7 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
     r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
   }
   EXPECT_EQ(results[0].episodes, 3);
-  EXPECT_EQ(results[0].successes, 3) << "flying forward intercepts a target straight ahead";
+  EXPECT_EQ(results[0].successes(), 3) << "flying forward intercepts a target straight ahead";
   EXPECT_EQ(results[0].ended(Termination::kIntercepted), 3);
   EXPECT_GT(results[0].mean_interception_steps(), 1);
   EXPECT_LT(results[0].mean_interception_steps(), config.env.max_steps);
@@ -90,7 +91,7 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   learner::ActingPolicy climbing(config.model, 1);
   ASSERT_TRUE(climbing.LoadWeights(learner::ExportWeights(up.online())).ok());
   const EvaluationResult climbed = EvaluatePolicy(config.env, config.model, &climbing, options, [] { return true; });
-  EXPECT_EQ(climbed.successes, 0);
+  EXPECT_EQ(climbed.successes(), 0);
   EXPECT_EQ(climbed.ended(Termination::kTimeLimit), 3) << "30 steps of climbing stay below the 100 m ceiling";
 
   learner::ActingPolicy policy(config.model, 1);
@@ -110,7 +111,7 @@ TEST_F(CheckpointEvaluatorTest, RecordsAVideoAndAPngPerStepOfEachEpisode) {
   options.record_dir = (run_dir_ / "recorded").string();
   options.record_frames = true;
   const EvaluationResult r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
-  ASSERT_EQ(r.successes, 2);
+  ASSERT_EQ(r.successes(), 2);
   int64_t pngs = 0;
   for (int e = 0; e < 2; ++e) {
     const fs::path dir = run_dir_ / "recorded" / ("episode_" + std::to_string(e));
@@ -132,7 +133,7 @@ TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluat
   ASSERT_TRUE(evaluator.EvaluateNewest(1.5, always, &e).ok());
   EXPECT_EQ(e.update, 10);
   EXPECT_EQ(e.result.episodes, 4);
-  EXPECT_EQ(e.result.successes, 0) << "climbing never reaches the target";
+  EXPECT_EQ(e.result.successes(), 0) << "climbing never reaches the target";
   EXPECT_TRUE(e.best) << "the first evaluation is the best so far";
   EXPECT_EQ(evaluator.best_checkpoint(), (run_dir_ / "best" / "checkpoint-10").string());
   EXPECT_EQ(evaluator.EvaluateNewest(2, always, &e).code(), StatusCode::kNotFound);
@@ -140,7 +141,7 @@ TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluat
   ASSERT_TRUE(AlwaysLearner(config, sim::Action::kForward).SaveCheckpoint(Checkpoint(20)).ok());
   ASSERT_TRUE(evaluator.EvaluateNewest(3, always, &e).ok());
   EXPECT_EQ(e.update, 20);
-  EXPECT_EQ(e.result.successes, 4);
+  EXPECT_EQ(e.result.successes(), 4);
   EXPECT_TRUE(e.best);
   const auto best = CompleteCheckpoints((run_dir_ / "best").string(), "MANIFEST");
   ASSERT_EQ(best.size(), 1u) << "the previous best is removed";
@@ -165,10 +166,37 @@ TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluat
   CheckpointEvaluator resumed(config, run_dir_.string());
   ASSERT_TRUE(resumed.best().has_value());
   EXPECT_EQ(resumed.best()->update, 20);
-  EXPECT_EQ(resumed.best()->result.successes, 4);
+  EXPECT_EQ(resumed.best()->result.successes(), 4);
   ASSERT_TRUE(resumed.EvaluateNewest(6, always, &e).ok());
   EXPECT_EQ(e.update, 40);
   EXPECT_FALSE(e.best) << "equal success and reward: the earlier best stays";
+}
+
+TEST_F(CheckpointEvaluatorTest, AResumedRunReadsBackHowEpisodesEndedAndReadsEightColumnFiles) {
+  const TrackGymConfig config = TinyConfig();
+  ASSERT_TRUE(AlwaysLearner(config, sim::Action::kUp).SaveCheckpoint(Checkpoint(10)).ok());
+  CheckpointEvaluation e;
+  {
+    CheckpointEvaluator evaluator(config, run_dir_.string());
+    ASSERT_TRUE(evaluator.EvaluateNewest(1, [] { return true; }, &e).ok());
+    ASSERT_EQ(e.result.ended(Termination::kTimeLimit), 4) << "climbing ends every episode by the time limit";
+  }
+  CheckpointEvaluator resumed(config, run_dir_.string());
+  ASSERT_TRUE(resumed.best().has_value());
+  EXPECT_EQ(resumed.best()->result.ended(Termination::kTimeLimit), 4);
+  EXPECT_EQ(resumed.best()->result.successes(), 0);
+
+  // A run from before the ending columns: its rows still count.
+  fs::remove(resumed.csv_path());
+  std::ofstream(resumed.csv_path())
+      << "time_s,update,episodes,successes,success_rate,mean_interception_steps,mean_return,best\n"
+         "12.0,10,4,3,0.7500,20.00,5.500000,1\n";
+  CheckpointEvaluator older(config, run_dir_.string());
+  ASSERT_TRUE(older.best().has_value());
+  EXPECT_EQ(older.best()->update, 10);
+  EXPECT_EQ(older.best()->result.successes(), 3);
+  EXPECT_EQ(older.best()->result.steps_in_successes, 60);
+  EXPECT_DOUBLE_EQ(older.best()->result.mean_return(), 5.5);
 }
 
 }  // namespace

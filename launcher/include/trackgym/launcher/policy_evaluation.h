@@ -30,14 +30,15 @@ struct EvaluationOptions {
 
 struct EvaluationResult {
   int episodes = 0;
-  int successes = 0;
   int64_t steps_in_successes = 0;
   double total_return = 0;
-  // Episodes by how they ended (indexed by Termination): why the failures failed.
+  // Episodes by how they ended (indexed by Termination); a success is an
+  // interception, and the other endings say why the failures failed.
   std::array<int, kMaxTermination + 1> endings{};
 
   int ended(Termination how) const { return endings[static_cast<size_t>(how)]; }
-  double success_rate() const { return episodes ? static_cast<double>(successes) / episodes : 0.0; }
+  int successes() const { return ended(Termination::kIntercepted); }
+  double success_rate() const { return episodes ? static_cast<double>(successes()) / episodes : 0.0; }
   // NaN without a successful episode.
   double mean_interception_steps() const;
   double mean_return() const { return episodes ? total_return / episodes : 0.0; }
