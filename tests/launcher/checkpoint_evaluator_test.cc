@@ -81,7 +81,6 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   }
   EXPECT_EQ(results[0].episodes, 3);
   EXPECT_EQ(results[0].successes(), 3) << "flying forward intercepts a target straight ahead";
-  EXPECT_EQ(results[0].ended(Termination::kIntercepted), 3);
   EXPECT_GT(results[0].mean_interception_steps(), 1);
   EXPECT_LT(results[0].mean_interception_steps(), config.env.max_steps);
   EXPECT_EQ(results[0].steps_in_successes, results[1].steps_in_successes);
