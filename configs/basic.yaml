@@ -49,7 +49,7 @@ replay:
   table:
     # ~12 minutes of experience at this machine's rate (~140 steps/s). With
     # 4 minutes (30,000), one of two runs met the goal and the other forgot
-    # what it had learned (docs/results.md, runs 4–6).
+    # what it had learned; with 12, also one of two (docs/results.md, runs 4–7).
     max_steps: 100000
     min_size_to_sample: 200
 training:
