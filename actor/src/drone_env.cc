@@ -50,7 +50,8 @@ Observation DroneEnv::ResetImpl(uint64_t seed, const Scene* scene) {
   double max_distance = c.max_distance + c.distance_step * level_;
   const bool indoor = config_.scene.kind == "complex" && config_.scene.variant == "indoor";
   if (indoor) max_distance = std::min(max_distance, config_.scene.region_half_size - 3.0);
-  const double distance = Uniform(rng_, std::min(c.min_distance, max_distance), max_distance);
+  const double min_distance = c.min_distance + c.min_distance_step * level_;
+  const double distance = Uniform(rng_, std::min(min_distance, max_distance), max_distance);
   const double bearing_limit = std::min(180.0, c.bearing_deg + c.bearing_step_deg * level_) * kPi / 180;
   const double bearing = yaw + Uniform(rng_, -bearing_limit, bearing_limit);
   const double altitude_spread = c.altitude_offset + c.altitude_step * level_;

@@ -104,6 +104,8 @@ void CurriculumConfig::Validate() const {
   ConfigCheck(max_distance >= min_distance, "max_distance", Str(max_distance),
               "must be >= min_distance");
   ConfigCheck(distance_step >= 0, "distance_step", Str(distance_step), "must be >= 0");
+  ConfigCheck(min_distance_step >= 0 && min_distance_step <= distance_step, "min_distance_step",
+              Str(min_distance_step), "must be in [0, distance_step]");
   ConfigCheck(bearing_deg >= 0 && bearing_deg <= 180, "bearing_deg", Str(bearing_deg),
               "must be in [0, 180]");
   ConfigCheck(bearing_step_deg >= 0, "bearing_step_deg", Str(bearing_step_deg), "must be >= 0");

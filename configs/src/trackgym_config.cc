@@ -25,8 +25,17 @@ void TrackGymConfig::Validate() const {
               std::to_string(model.vector_dim),
               "must equal the environment's vector observation size (" +
                   std::to_string(sim::kVectorObservationSize) + ")");
+  ConfigCheck(training.evaluation.level <= env.curriculum.max_level, "training.evaluation.level",
+              std::to_string(training.evaluation.level),
+              "must not exceed env.curriculum.max_level (" + std::to_string(env.curriculum.max_level) + ")");
   ConfigCheck(model.num_actions == sim::kNumActions, "model.num_actions", std::to_string(model.num_actions),
               "must equal the environment's " + std::to_string(sim::kNumActions) + " actions");
+}
+
+sim::EnvConfig EvaluationEnv(const TrackGymConfig& config) {
+  sim::EnvConfig env = config.env;
+  if (config.training.evaluation.level >= 0) env.curriculum.level = config.training.evaluation.level;
+  return env;
 }
 
 }  // namespace trackgym

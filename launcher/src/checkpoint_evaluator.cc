@@ -102,7 +102,7 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   CheckpointEvaluation e;
   e.update = update;
   e.time_s = time_s;
-  e.result = EvaluatePolicy(config_.env, learner_.model_config(), &policy, options, keep_going);
+  e.result = EvaluatePolicy(EvaluationEnv(config_), learner_.model_config(), &policy, options, keep_going);
   if (e.result.episodes < options.episodes) return Status::Unavailable("evaluation stopped");
   last_update_ = e.update;
   e.best = !best_ || Better(e.result, best_->result);

@@ -343,7 +343,7 @@ struct EvalOptions {
   std::vector<std::string> overrides;
   std::string env;          // basic | complex | complex_indoor: the scene to evaluate in
   int episodes = 100;
-  int level = -1;           // -1: the config's env.curriculum.level
+  int level = -1;           // -1: the config's training.evaluation.level, else env.curriculum.level
   double epsilon = 0.0;
   uint64_t seed = 1000000;  // far from the actors' seeds
   std::string record;
@@ -379,6 +379,7 @@ class EvalApp : public Application {
     }
     config_ = LoadConfig<TrackGymConfig>(o.config_path.empty() ? FindRunConfig(checkpoint_) : o.config_path,
                                          overrides);
+    config_.env = EvaluationEnv(config_);
     if (o.level >= 0) config_.env.curriculum.level = std::min(o.level, config_.env.curriculum.max_level);
   }
 
@@ -473,7 +474,7 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--env", eval.env, "scene: basic, complex, complex_indoor (default: the run's)")
       ->check(CLI::IsMember({"basic", "complex", "complex_indoor"}));
   eval_cmd->add_option("--episodes", eval.episodes)->check(CLI::PositiveNumber)->capture_default_str();
-  eval_cmd->add_option("--level", eval.level, "curriculum level (default: the config's env.curriculum.level)");
+  eval_cmd->add_option("--level", eval.level, "curriculum level (default: the config's training.evaluation.level, else env.curriculum.level)");
   eval_cmd->add_option("--epsilon", eval.epsilon, "exploration while evaluating")->check(CLI::Range(0.0, 1.0));
   eval_cmd->add_option("--seed", eval.seed, "seed of the first episode (then +1)")->capture_default_str();
   auto* record = eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");

@@ -12,6 +12,7 @@ void CurriculumSchedule::Validate() const {
 
 void EvaluationSchedule::Validate() const {
   ConfigCheck(episodes >= 0 && episodes <= 100000, "episodes", std::to_string(episodes), "must be in [0, 100000]");
+  ConfigCheck(level >= -1, "level", std::to_string(level), "must be >= 0, or -1 for env.curriculum.level");
 }
 
 void TrainingConfig::Validate() const {

@@ -170,6 +170,18 @@ TEST_F(ConfigTest, TheNetworkMustFitTheEnvironment) {
   EXPECT_EQ(LoadError("learner:\n  algorithm: rainbow\n").key(), "learner.algorithm");
 }
 
+TEST_F(ConfigTest, EvaluationLevelIsTheLevelPoliciesAreEvaluatedAt) {
+  const auto trained_at_zero = LoadConfig<TrackGymConfig>(Write("env:\n  curriculum: {level: 1, max_level: 3}\n"));
+  EXPECT_EQ(EvaluationEnv(trained_at_zero).curriculum.level, 1) << "-1 keeps env.curriculum.level";
+  const auto curriculum = LoadConfig<TrackGymConfig>(
+      Write("env:\n  curriculum: {max_level: 3}\ntraining:\n  evaluation: {level: 3}\n"));
+  EXPECT_EQ(curriculum.env.curriculum.level, 0) << "training still starts at level 0";
+  EXPECT_EQ(EvaluationEnv(curriculum).curriculum.level, 3);
+  EXPECT_EQ(LoadError("env:\n  curriculum: {max_level: 3}\ntraining:\n  evaluation: {level: 4}\n").key(),
+            "training.evaluation.level");
+  EXPECT_EQ(LoadError("training:\n  evaluation: {level: -2}\n").key(), "training.evaluation.level");
+}
+
 TEST_F(ConfigTest, NestedValidateErrorsArePrefixed) {
   try {
     LoadConfigFromYaml<Outer>(YAML::Load("inner: {gain: -1}"), "inline");

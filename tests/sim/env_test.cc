@@ -222,6 +222,12 @@ TEST_F(EnvTest, BadEnvConfigNamesTheKey) {
     EXPECT_EQ(e.key(), "reward.kind");
     EXPECT_EQ(e.value(), "cascade_v2");
   }
+  try {
+    LoadConfigFromYaml<EnvConfig>(YAML::Load("curriculum: {distance_step: 2, min_distance_step: 3}"), "inline");
+    FAIL() << "a minimum that overtakes the maximum was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "curriculum.min_distance_step");
+  }
   EXPECT_EQ(ConfigToYaml(LoadConfigFromYaml<EnvConfig>(YAML::Load(ConfigToYaml(EnvConfig{})), "rt")),
             ConfigToYaml(EnvConfig{}));
 }

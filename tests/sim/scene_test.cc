@@ -108,5 +108,33 @@ TEST_F(CurriculumTest, HigherLevelsSpawnTheTargetFartherAndWider) {
   EXPECT_GT(max_heading[1], 60);
 }
 
+TEST_F(CurriculumTest, BothEndsOfTheSpawnDistanceRangeMoveWithTheLevel) {
+  EnvConfig config;
+  config.curriculum.min_distance = 3;
+  config.curriculum.max_distance = 6;
+  config.curriculum.distance_step = 3;
+  config.curriculum.min_distance_step = 1;
+  config.curriculum.altitude_offset = 0;  // level with the agent: the distance is the horizontal one
+  config.curriculum.altitude_step = 0;
+  config.curriculum.max_level = 3;
+  DroneEnv env(config);
+  for (int level = 0; level <= 3; ++level) {
+    env.set_curriculum_level(level);
+    const double low = 3 + level, high = 6 + 3 * level;
+    double nearest = high, farthest = low;
+    for (uint64_t seed = 0; seed < 200; ++seed) {
+      env.Reset(seed, Scene{});
+      const double d = env.Measure().distance;
+      nearest = std::min(nearest, d);
+      farthest = std::max(farthest, d);
+    }
+    EXPECT_GE(nearest, low - 1e-9) << "level " << level;
+    EXPECT_LE(farthest, high + 1e-9) << "level " << level;
+    // 200 uniform draws leave less than 3% of the range uncovered at either end.
+    EXPECT_LT(nearest, low + 0.03 * (high - low)) << "level " << level;
+    EXPECT_GT(farthest, high - 0.03 * (high - low)) << "level " << level;
+  }
+}
+
 }  // namespace
 }  // namespace trackgym::sim

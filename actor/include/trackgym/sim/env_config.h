@@ -141,6 +141,7 @@ struct CurriculumConfig {
   double min_distance = 6.0;       // m at level 0
   double max_distance = 12.0;      // m at level 0
   double distance_step = 8.0;      // m added to max_distance per level
+  double min_distance_step = 0.0;  // m added to min_distance per level
   double bearing_deg = 20.0;       // ± around the agent's heading at level 0
   double bearing_step_deg = 30.0;  // added per level (up to 180)
   double altitude_offset = 1.0;    // ± m at level 0
@@ -152,6 +153,7 @@ struct CurriculumConfig {
     a->Visit("min_distance", &min_distance);
     a->Visit("max_distance", &max_distance);
     a->Visit("distance_step", &distance_step);
+    a->Visit("min_distance_step", &min_distance_step);
     a->Visit("bearing_deg", &bearing_deg);
     a->Visit("bearing_step_deg", &bearing_step_deg);
     a->Visit("altitude_offset", &altitude_offset);

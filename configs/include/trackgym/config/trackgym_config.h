@@ -37,4 +37,8 @@ struct TrackGymConfig {
   void Validate() const;
 };
 
+// The environment a policy trained with `config` is evaluated in: env at
+// training.evaluation.level (when set).
+sim::EnvConfig EvaluationEnv(const TrackGymConfig& config);
+
 }  // namespace trackgym

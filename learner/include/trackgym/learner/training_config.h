@@ -31,10 +31,15 @@ struct CurriculumSchedule {
 struct EvaluationSchedule {
   int episodes = 50;  // per checkpoint; 0: no evaluation while training
   uint64_t seed = 3000000;
+  // The curriculum level evaluated, here and by `trackgym eval` unless it is
+  // given --level: a run that trains through a curriculum is judged on the
+  // task it leads to. -1: env.curriculum.level.
+  int level = -1;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("episodes", &episodes);
     a->Visit("seed", &seed);
+    a->Visit("level", &level);
   }
   void Validate() const;
 };
