@@ -145,6 +145,7 @@ StepResult DroneEnv::Step(int action) {
     result.info.reward_terms = reward_->Compute(
         {result.info.distance, result.info.heading_deg, result.info.altitude_gap});
     result.reward = r.shaping_scale * result.info.reward_terms.total();
+    if (r.clip_shaping_at_zero) result.reward = std::min(result.reward, 0.0);
   }
   result.reward += r.progress_reward * (distance_ - result.info.distance);
   distance_ = result.info.distance;

@@ -75,6 +75,30 @@ TEST_F(EnvTest, ShapingScaleMultipliesTheStepRewardButNotTheTerminalOnes) {
   EXPECT_EQ(last.reward, config.reward.failure_reward);
 }
 
+TEST_F(EnvTest, ClippedShapingNeverPaysForStayingNearTheTarget) {
+  EnvConfig config;
+  config.reward.shaping_scale = 0.1;
+  config.curriculum.min_distance = 3;  // stage 3 (< 6 m), where the bonuses can outweigh the distance term
+  config.curriculum.max_distance = 4;
+  config.curriculum.bearing_deg = 0;
+  config.curriculum.altitude_offset = 0;
+  EnvConfig clipped = config;
+  clipped.reward.clip_shaping_at_zero = true;
+  DroneEnv plain(config), capped(clipped);
+  plain.Reset(5, Scene{});
+  capped.Reset(5, Scene{});
+  int positive_steps = 0;
+  for (int t = 0; t < 12; ++t) {  // a full turn on the spot: every heading, one altitude
+    const StepResult a = plain.Step(static_cast<int>(Action::kYawLeft));
+    const StepResult b = capped.Step(static_cast<int>(Action::kYawLeft));
+    ASSERT_FALSE(a.terminated || b.terminated);
+    ASSERT_EQ(a.info.distance, b.info.distance) << "the cap changes rewards, not the flight";
+    EXPECT_EQ(b.reward, std::min(a.reward, 0.0)) << "step " << t;
+    positive_steps += a.reward > 0;
+  }
+  EXPECT_GT(positive_steps, 0) << "the unclipped cascade pays for circling next to the target";
+}
+
 TEST_F(EnvTest, ProgressRewardPaysForEachMetreOfApproachOnEveryStep) {
   EnvConfig config;
   config.reward.shaping_scale = 0.1;

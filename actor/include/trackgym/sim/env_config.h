@@ -177,6 +177,12 @@ struct RewardConfig {
   // than flying on at −2 per step (≈ −200), and hovering next to the target
   // at ≈ +2 per step beats intercepting it; below ~0.4 neither pays.
   double shaping_scale = 1.0;
+  // Caps the scaled shaping reward of each step at 0. Within stage 3 the
+  // heading and altitude bonuses outweigh the distance term, so circling
+  // next to the target earns a steady positive reward without ever
+  // intercepting it (a policy learned exactly that, docs/results.md run 9);
+  // capped, the shaping still ranks states but no state is worth staying in.
+  bool clip_shaping_at_zero = false;
   // Reward per metre the distance to the target shrank during the step, on
   // every step (terminal ones too), so an episode's sum is
   // progress_reward · (d_start − d_end): potential-based shaping (Ng, Harada
@@ -194,6 +200,7 @@ struct RewardConfig {
     a->Visit("failure_reward", &failure_reward);
     a->Visit("return_cutoff", &return_cutoff);
     a->Visit("shaping_scale", &shaping_scale);
+    a->Visit("clip_shaping_at_zero", &clip_shaping_at_zero);
     a->Visit("progress_reward", &progress_reward);
   }
   void Validate() const;
