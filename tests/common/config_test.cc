@@ -171,8 +171,8 @@ TEST_F(ConfigTest, TheNetworkMustFitTheEnvironment) {
 }
 
 TEST_F(ConfigTest, EvaluationLevelIsTheLevelPoliciesAreEvaluatedAt) {
-  const auto trained_at_zero = LoadConfig<TrackGymConfig>(Write("env:\n  curriculum: {level: 1, max_level: 3}\n"));
-  EXPECT_EQ(EvaluationEnv(trained_at_zero).curriculum.level, 1) << "-1 keeps env.curriculum.level";
+  const auto no_evaluation_level = LoadConfig<TrackGymConfig>(Write("env:\n  curriculum: {level: 1, max_level: 3}\n"));
+  EXPECT_EQ(EvaluationEnv(no_evaluation_level).curriculum.level, 1) << "-1 keeps env.curriculum.level";
   const auto curriculum = LoadConfig<TrackGymConfig>(
       Write("env:\n  curriculum: {max_level: 3}\ntraining:\n  evaluation: {level: 3}\n"));
   EXPECT_EQ(curriculum.env.curriculum.level, 0) << "training still starts at level 0";
