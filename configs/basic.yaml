@@ -26,6 +26,10 @@ env:
     # it pays for nothing but approaching); says which way the target is
     # long before the +100 does.
     progress_reward: 1.0
+    # Within 6 m the heading and altitude bonuses outweigh the distance term,
+    # so circling next to the target pays; capping the shaping at 0 makes it
+    # pay nothing (docs/results.md, runs 9 and 11-13).
+    clip_shaping_at_zero: true
   # A successful interception takes ~12 steps here; 100 steps bound a lost one.
   max_steps: 100
 model:
