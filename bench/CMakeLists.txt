@@ -8,6 +8,7 @@ target_link_libraries(sim_steps PRIVATE trackgym_sim CLI11::CLI11)
 trackgym_strict_warnings(sim_steps)
 
 add_executable(learner_updates learner_updates.cc)
+target_compile_definitions(learner_updates PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(learner_updates PRIVATE trackgym_learning trackgym_config CLI11::CLI11)
 trackgym_strict_warnings(learner_updates)
 

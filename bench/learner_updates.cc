@@ -1,12 +1,20 @@
-// learner_updates: the learning core's speed on this machine.
-//  - full R2D2 updates (burn-in, target net, n-step double-Q targets, IS
-//    weights, priorities, clipping, Adam) on batch 32 × sequence length,
-//    2 intra-op threads: updates/s and trained steps/s;
+// learner_updates: the learning core's speed on this machine, against the
+// machine's own limit.
+//  - full R2D2 updates (frame stacking, burn-in, target network, n-step
+//    double-Q targets, IS weights, priorities, clipping, Adam) on batch
+//    B × sequence length: updates/s, learned steps/s, the FLOPs of one
+//    update and the GFLOP/s achieved;
 //  - a bare LibTorch forward + backward + Adam of the same network on the
-//    same input, and the ratio full / bare;
-//  - acting latency: one observation, batch 1, 1 thread.
+//    same input in the same precision, and the ratio bare / full time, next to the same ratio of
+//    their FLOPs (the target network's pass is work a bare pass does not do);
+//  - the peak of the same threads: a 2048³ matrix product through LibTorch,
+//    in float32 and in bfloat16;
+//  - acting latency: one observation, batch 1, 1 thread, float32.
+// Rows: the basic preset's network (configs/basic.yaml, or --config) and the
+// paper's Fig. 5 network (the model defaults) at 45×128 and 90×256.
 //
-//   learner_updates [--sequence 8] [--burn-in 2] [--updates 3] [--batch 32] [--config configs/basic.yaml]
+//   learner_updates [--config FILE] [--sequence T] [--burn-in N] [--updates 10] [--batch 32]
+//                   [--threads 2] [--precision float32|bfloat16] [--basic-only]
 
 #include <CLI/CLI.hpp>
 
@@ -14,9 +22,11 @@
 #include <cstdio>
 #include <optional>
 
-#include "trackgym/config/trackgym_config.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/memory_reuse.h"
+#include "trackgym/config/trackgym_config.h"
 #include "trackgym/learner/acting_policy.h"
+#include "trackgym/learner/precision_scope.h"
 #include "trackgym/learner/r2d2_learner.h"
 
 namespace {
@@ -27,15 +37,17 @@ using Clock = std::chrono::steady_clock;
 TrainingBatch MakeBatch(const ModelConfig& m, int64_t b, int64_t t) {
   TrainingBatch batch;
   batch.observations.depth = torch::rand({b, t + m.frame_stack, m.height, m.width});
-  batch.observations.rgb = torch::rand({b, t + m.frame_stack, 3, m.height, m.width});
-  batch.observations.vector = torch::randn({b, t + 1, m.vector_dim});
+  if (m.use_rgb) batch.observations.rgb = torch::rand({b, t + m.frame_stack, 3, m.height, m.width});
+  if (m.use_vector) batch.observations.vector = torch::randn({b, t + 1, m.vector_dim});
   batch.actions = torch::randint(m.num_actions, {b, t}, torch::kLong);
   batch.rewards = torch::randn({b, t});
   batch.discounts = torch::ones({b, t});
   batch.ends = torch::zeros({b, t});
   batch.mask = torch::ones({b, t});
-  batch.initial_state = {torch::zeros({b, m.lstm_size}), torch::zeros({b, m.lstm_size})};
+  if (m.lstm_size > 0) batch.initial_state = {torch::zeros({b, m.lstm_size}), torch::zeros({b, m.lstm_size})};
   batch.is_weights = torch::rand({b});
+  // As in replay: about one sequence in twelve starts its episode.
+  batch.starts_episode = torch::rand({b}) < 1.0 / 12;
   return batch;
 }
 
@@ -47,45 +59,116 @@ double SecondsPerCall(int calls, F&& f) {
   return std::chrono::duration<double>(Clock::now() - start).count() / calls;
 }
 
+// Multiply-accumulates of one observation through the network, split into
+// the first conv layer of each branch (whose input needs no gradient) and the rest.
+struct ObservationMacs {
+  double first_conv = 0;
+  double rest = 0;
+  double total() const { return first_conv + rest; }
+};
+
+ObservationMacs Macs(const ModelConfig& m) {
+  ObservationMacs macs;
+  for (int channels : {m.frame_stack, m.use_rgb ? 3 * m.frame_stack : 0}) {
+    if (channels == 0) continue;
+    int h = m.height, w = m.width, in = channels;
+    for (size_t i = 0; i < m.conv_channels.size(); ++i) {
+      h = (h - m.conv_kernels[i]) / m.conv_strides[i] + 1;
+      w = (w - m.conv_kernels[i]) / m.conv_strides[i] + 1;
+      const double layer = double{1} * h * w * m.conv_channels[i] * in * m.conv_kernels[i] * m.conv_kernels[i];
+      (i == 0 ? macs.first_conv : macs.rest) += layer;
+      in = m.conv_channels[i];
+    }
+  }
+  const auto [h, w] = ConvOutputSize(m);
+  const double branch = double{1} * m.conv_channels.back() * h * w;
+  const double features = branch * (m.use_rgb ? 2 : 1) + (m.use_vector ? m.vector_dim : 0);
+  macs.rest += features * m.fc_size;
+  const int head_in = m.lstm_size > 0 ? m.lstm_size : m.fc_size;
+  if (m.lstm_size > 0) macs.rest += 4.0 * m.lstm_size * (m.fc_size + m.lstm_size);
+  macs.rest += double{1} * head_in * (m.num_actions + (m.dueling ? 1 : 0));
+  return macs;
+}
+
+// FLOPs (2 per MAC) of passes over `forward` observations of which
+// `backward` also go backward: weight gradients everywhere, input gradients
+// everywhere but the first conv layers.
+double PassFlops(const ObservationMacs& macs, double forward, double backward) {
+  return 2 * (forward * macs.total() + backward * (2 * macs.total() - macs.first_conv));
+}
+
+double MatmulGflops(torch::ScalarType dtype) {
+  const int64_t n = 2048;
+  const torch::Tensor a = torch::rand({n, n}).to(dtype), b = torch::rand({n, n}).to(dtype);
+  const double s = SecondsPerCall(5, [&] { (void)torch::mm(a, b); });
+  return 2.0 * n * n * n / s / 1e9;
+}
+
+struct Row {
+  std::string name;
+  ModelConfig model;
+  LearningConfig learning;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int sequence = 8, burn_in = 2, updates = 3, batch_size = 32, threads = 2;
-  std::string config_path;
+  trackgym::KeepFreedMemoryForReuse();  // as the learner process does
+  int sequence = 0, burn_in = -1, updates = 10, batch_size = 32, threads = 2;
+  std::string config_path = std::string(TRACKGYM_SOURCE_DIR) + "/configs/basic.yaml", precision;
+  bool basic_only = false;
   CLI::App cli("TrackGym learner speed");
-  cli.add_option("--config", config_path, "measure this run config's model and learner (its own resolution only)");
-  cli.add_option("--sequence", sequence, "steps per sequence, burn-in included");
-  cli.add_option("--burn-in", burn_in);
-  cli.add_option("--updates", updates, "timed updates per row")->check(CLI::PositiveNumber);
-  cli.add_option("--batch", batch_size)->check(CLI::PositiveNumber);
-  cli.add_option("--threads", threads, "intra-op threads for learning")->check(CLI::PositiveNumber);
+  cli.add_option("--config", config_path, "the first row's run config (its model, learner and sequences)")
+      ->capture_default_str();
+  cli.add_option("--sequence", sequence, "steps per sequence, burn-in included (default: the config's)");
+  cli.add_option("--burn-in", burn_in, "(default: the config's)");
+  cli.add_option("--updates", updates, "timed updates per row")->check(CLI::PositiveNumber)->capture_default_str();
+  cli.add_option("--batch", batch_size)->check(CLI::PositiveNumber)->capture_default_str();
+  cli.add_option("--threads", threads, "intra-op threads for learning")->check(CLI::PositiveNumber)->capture_default_str();
+  cli.add_option("--precision", precision, "float32 or bfloat16 (default: the config's)");
+  cli.add_flag("--basic-only", basic_only, "only the config's row");
   CLI11_PARSE(cli, argc, argv);
 
-  std::printf("batch %d x %d steps (burn-in %d), %d threads for learning, 1 for acting\n", batch_size,
-              sequence, burn_in, threads);
-  std::printf("%-8s %9s %10s %12s %12s %8s %11s\n", "input", "params", "update s", "updates/s", "steps/s",
-              "bare s", "full/bare");
-  std::optional<trackgym::TrackGymConfig> run;
-  if (!config_path.empty()) run = trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, {});
-  std::vector<std::pair<int, int>> sizes{{45, 128}, {90, 256}};
-  if (run) sizes = {{run->model.height, run->model.width}};
-  for (auto [h, w] : sizes) {
-    ModelConfig model = run ? run->model : ModelConfig{};
-    model.height = h;
-    model.width = w;
-    LearningConfig learning = run ? run->learner : LearningConfig{};
+  const auto run = trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, {});
+  if (sequence == 0) sequence = run.actor.sequence_length;
+  if (burn_in < 0) burn_in = run.learner.burn_in;
+  std::vector<Row> rows{{"basic", run.model, run.learner}};
+  if (!basic_only) {
+    for (auto [h, w] : {std::pair{45, 128}, std::pair{90, 256}}) {
+      Row fig5{"fig5", ModelConfig{}, run.learner};
+      fig5.model.height = h;
+      fig5.model.width = w;
+      rows.push_back(fig5);
+    }
+  }
+
+  torch::set_num_threads(threads);
+  const double peak32 = MatmulGflops(torch::kFloat), peak16 = MatmulGflops(torch::kBFloat16);
+  std::printf("batch %d x %d steps (burn-in %d), %d threads for learning, 1 for acting\n", batch_size, sequence,
+              burn_in, threads);
+  std::printf("peak of these threads (2048^3 matmul): float32 %.0f GFLOP/s, bfloat16 %.0f GFLOP/s\n", peak32,
+              peak16);
+  std::printf("%-6s %-8s %-9s %8s %9s %9s %9s %10s %7s %8s %7s %9s %9s %8s\n", "net", "input", "precision", "params",
+              "update s", "updates/s", "learned/s", "GFLOP/upd", "GFLOP/s", "of peak", "bare s", "bare/full",
+              "FLOP b/f", "act ms");
+  for (Row& row : rows) {
+    LearningConfig learning = row.learning;
     learning.burn_in = burn_in;
     learning.threads = threads;
+    if (!precision.empty()) learning.precision = precision;
+    ModelConfig model = row.model;
     ApplyAlgorithmPreset(&learning, &model);
     R2d2Learner learner(model, learning);
     const TrainingBatch batch = MakeBatch(model, batch_size, sequence);
-    const double full = SecondsPerCall(updates, [&] { learner.Update(batch); });
+    int64_t learned = 0;
+    const double full = SecondsPerCall(updates, [&] { learned = learner.Update(batch).learned_steps; });
 
     // Bare: forward over all observations, a scalar loss, backward, Adam.
     QNetwork net(model);
     torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
     torch::set_num_threads(threads);
     const double bare = SecondsPerCall(updates, [&] {
+      const PrecisionScope scope(learning.precision);
       adam.zero_grad();
       const auto q = net->forward(batch.observations, batch.initial_state).first;
       q.square().mean().backward();
@@ -93,18 +176,30 @@ int main(int argc, char** argv) {
     });
     int64_t params = 0;
     for (const auto& p : net->parameters()) params += p.numel();
-    std::printf("%3dx%-4d %8.2fM %10.3f %12.2f %12.0f %8.3f %11.2f\n", h, w, params / 1e6, full, 1 / full,
-                batch_size * (sequence - burn_in) / full, bare, bare / full);
+
+    const ObservationMacs macs = Macs(model);
+    const double b = batch_size, obs = sequence + 1.0;
+    const double starts = batch.starts_episode.sum().item<double>();
+    // Online and target over every observation; backward over the learned
+    // ones, and the burn-in of the sequences that start an episode.
+    const double full_flops = PassFlops(macs, 2 * b * obs, b * (obs - burn_in) + starts * burn_in);
+    const double bare_flops = PassFlops(macs, b * obs, b * obs);
+    const double peak = learning.precision == "bfloat16" ? peak16 : peak32;
 
     torch::set_num_threads(1);
     ActingPolicy actor(model, 1);
     NetworkInput one;
-    one.depth = torch::rand({1, model.frame_stack, h, w});
-    if (model.use_rgb) one.rgb = torch::rand({1, model.frame_stack, 3, h, w});
+    one.depth = torch::rand({1, model.frame_stack, model.height, model.width});
+    if (model.use_rgb) one.rgb = torch::rand({1, model.frame_stack, 3, model.height, model.width});
     one.vector = torch::randn({1, 1, model.vector_dim});
     RecurrentState state = actor.InitialState();
     const double act = SecondsPerCall(200, [&] { state = actor.Act(one, state, 0.0).state; });
-    std::printf("         acting latency %dx%d, batch 1, 1 thread: %.2f ms\n", h, w, act * 1000);
+    torch::set_num_threads(threads);
+
+    std::printf("%-6s %3dx%-4d %-9s %7.2fM %9.3f %9.2f %9.0f %10.1f %7.0f %7.0f%% %7.3f %9.2f %9.2f %8.2f\n",
+                row.name.c_str(), model.height, model.width, learning.precision.c_str(), params / 1e6, full,
+                1 / full, static_cast<double>(learned) / full, full_flops / 1e9, full_flops / full / 1e9,
+                100 * full_flops / full / 1e9 / peak, bare, bare / full, bare_flops / full_flops, act * 1000);
   }
   return 0;
 }

@@ -25,7 +25,7 @@ SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const learner:
   b.length = config.actor.sequence_length;
   b.period = config.actor.sequence_period;
   b.history_frames = model.frame_stack - 1;
-  b.burn_in = config.learner.burn_in;
+  b.burn_in = learner::BurnInSteps(model, config.learner);
   b.gamma = config.learner.gamma;
   b.priority_eta = config.learner.priority_eta;
   b.use_rgb = model.use_rgb;

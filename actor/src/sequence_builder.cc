@@ -65,7 +65,8 @@ std::vector<msg::Sequence> SequenceBuilder::Step(float reward, StepEnd end, Enco
 }
 
 double SequenceBuilder::Priority(int start, int length) const {
-  const int first = length > config_.burn_in ? start + config_.burn_in : start;
+  // As the learner: a sequence that starts its episode learns every step.
+  const int first = start > 0 && length > config_.burn_in ? start + config_.burn_in : start;
   double max_abs = 0, sum_abs = 0;
   for (int t = first; t < start + length; ++t) {
     const double discount = ends_[t] == static_cast<uint8_t>(StepEnd::kTerminated) ? 0.0 : 1.0;

@@ -65,6 +65,7 @@ Status BuildTrainingBatch(const msg::SampleBatch& batch, const ModelConfig& mode
   torch::Tensor discounts = torch::zeros({b, t});
   torch::Tensor ends = torch::ones({b, t});
   torch::Tensor mask = torch::zeros({b, t});
+  torch::Tensor starts_episode = torch::zeros({b}, torch::kBool);
   if (model.lstm_size > 0) {
     result.initial_state.h = torch::zeros({b, model.lstm_size});
     result.initial_state.c = torch::zeros({b, model.lstm_size});
@@ -102,6 +103,7 @@ Status BuildTrainingBatch(const msg::SampleBatch& batch, const ModelConfig& mode
     torch::Tensor stored = torch::from_blob(const_cast<float*>(s.vector_obs().data()), {n + 1, v}).clone();
     vector[i].narrow(0, 0, n + 1).copy_(stored);
     if (n < t) vector[i].narrow(0, n + 1, t - n).copy_(stored[n].expand({t - n, v}));
+    starts_episode[i] = s.first_step() == 0;
     for (int64_t j = 0; j < n; ++j) {
       a[i][j] = s.actions()[j];
       r[i][j] = s.rewards()[j];
@@ -124,6 +126,7 @@ Status BuildTrainingBatch(const msg::SampleBatch& batch, const ModelConfig& mode
   result.discounts = discounts;
   result.ends = ends;
   result.mask = mask;
+  result.starts_episode = starts_episode;
   std::vector<float> is(batch.importance_weights().begin(), batch.importance_weights().end());
   result.is_weights = torch::tensor(is);
   *out = std::move(result);

@@ -18,7 +18,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kManifest = "MANIFEST";
+// Every checkpoint has these; one with policy averaging also kAveraged.
 const char* const kFiles[] = {"online.pt", "target.pt", "optimizer.pt", "state.yaml"};
+constexpr const char* kAveraged = "averaged.pt";
 
 struct Counters {
   int64_t updates = 0;
@@ -66,7 +68,7 @@ Status VerifyManifest(const fs::path& dir) {
     return Status::DataLoss("checkpoint " + dir.string() + " is incomplete (no MANIFEST)");
   }
   std::istringstream manifest(ReadFile(dir / kManifest));
-  int listed = 0;
+  size_t listed = 0;
   for (std::string name; manifest >> name;) {
     uint64_t size = 0;
     uint32_t crc = 0;
@@ -75,10 +77,28 @@ Status VerifyManifest(const fs::path& dir) {
     if (data.size() != size || Crc32(data.data(), data.size()) != crc) {
       return Status::DataLoss("checkpoint " + dir.string() + ": " + name + " is truncated or corrupt");
     }
-    ++listed;
+    listed += name == kAveraged ? 0 : 1;
   }
-  if (listed != static_cast<int>(std::size(kFiles))) {
+  if (listed != std::size(kFiles)) {
     return Status::DataLoss("checkpoint " + dir.string() + ": MANIFEST is incomplete");
+  }
+  return Status::Ok();
+}
+
+// The verified state of the checkpoint in `dir`, for a network like `network`.
+Status ReadCheckpointState(const fs::path& dir, const QNetwork& network, const ModelConfig& model,
+                           CheckpointState* state) {
+  if (Status s = VerifyManifest(dir); !s.ok()) return s;
+  try {
+    *state = LoadConfig<CheckpointState>((dir / "state.yaml").string());
+  } catch (const ConfigError& e) {
+    return Status::DataLoss(std::string("checkpoint state: ") + e.what());
+  }
+  if (state->counters.architecture != ArchitectureSignature(network)) {
+    return Status::InvalidArgument("checkpoint " + dir.string() + " holds a network of " +
+                                   NetworkShape(state->model) + " (" + state->counters.architecture +
+                                   "); this run's network is " + NetworkShape(model) + " (" +
+                                   ArchitectureSignature(network) + ")");
   }
   return Status::Ok();
 }
@@ -92,10 +112,15 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
   if (ec) return Status::Internal("cannot create " + tmp.string() + ": " + ec.message());
+  std::vector<std::string> files(std::begin(kFiles), std::end(kFiles));
   try {
     torch::save(online_, (tmp / "online.pt").string());
     torch::save(target_, (tmp / "target.pt").string());
     torch::save(*optimizer_, (tmp / "optimizer.pt").string());
+    if (averaged_) {
+      torch::save(averaged_, (tmp / kAveraged).string());
+      files.push_back(kAveraged);
+    }
   } catch (const c10::Error& e) {
     return Status::Internal(std::string("saving checkpoint: ") + e.what_without_backtrace());
   }
@@ -106,7 +131,7 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
   std::ofstream(tmp / "state.yaml") << ConfigToYaml(state);
 
   std::ostringstream manifest;
-  for (const char* name : kFiles) {
+  for (const std::string& name : files) {
     const std::string data = ReadFile(tmp / name);
     char crc[9];
     std::snprintf(crc, sizeof(crc), "%08x", Crc32(data.data(), data.size()));
@@ -127,32 +152,54 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
   return Status::Ok();
 }
 
+
+Status R2d2Learner::LoadWeights(const std::string& path) {
+  const fs::path dir(path);
+  CheckpointState state;
+  if (Status s = ReadCheckpointState(dir, online_, model_, &state); !s.ok()) return s;
+  QNetwork online(model_), target(model_);
+  try {
+    torch::load(online, (dir / "online.pt").string());
+    torch::load(target, (dir / "target.pt").string());
+  } catch (const c10::Error& e) {
+    return Status::DataLoss(std::string("checkpoint ") + path + ": " + e.what_without_backtrace());
+  }
+  CopyParameters(online, online_);
+  CopyParameters(target, target_);
+  if (averaged_) CopyParameters(online_, averaged_);
+  return Status::Ok();
+}
+
 Status R2d2Learner::LoadCheckpoint(const std::string& path) {
   const fs::path dir(path);
-  if (Status s = VerifyManifest(dir); !s.ok()) return s;
   CheckpointState state;
-  try {
-    state = LoadConfig<CheckpointState>((dir / "state.yaml").string());
-  } catch (const ConfigError& e) {
-    return Status::DataLoss(std::string("checkpoint state: ") + e.what());
-  }
-  if (state.counters.architecture != ArchitectureSignature(online_)) {
-    return Status::InvalidArgument("checkpoint " + path + " holds " + state.counters.architecture +
-                                   ", this learner is " + ArchitectureSignature(online_));
-  }
-  QNetwork online(model_), target(model_);
+  if (Status s = ReadCheckpointState(dir, online_, model_, &state); !s.ok()) return s;
+  QNetwork online(model_), target(model_), averaged{nullptr};
   auto optimizer = std::make_unique<torch::optim::Adam>(
       online->parameters(), torch::optim::AdamOptions(learning_.learning_rate).eps(learning_.adam_epsilon));
   try {
     torch::load(online, (dir / "online.pt").string());
     torch::load(target, (dir / "target.pt").string());
     torch::load(*optimizer, (dir / "optimizer.pt").string());
+    if (averaged_) {
+      averaged = QNetwork(model_);
+      // A checkpoint of a run without averaging starts the average at its online weights.
+      if (fs::exists(dir / kAveraged)) {
+        torch::load(averaged, (dir / kAveraged).string());
+      } else {
+        CopyParameters(online, averaged);
+      }
+    }
   } catch (const c10::Error& e) {
     return Status::DataLoss(std::string("checkpoint ") + path + ": " + e.what_without_backtrace());
   }
   for (auto& p : target->parameters()) p.set_requires_grad(false);
+  if (averaged) {
+    for (auto& p : averaged->parameters()) p.set_requires_grad(false);
+  }
   online_ = online;
   target_ = target;
+  averaged_ = averaged;
   optimizer_ = std::move(optimizer);
   updates_ = state.counters.updates;
   return Status::Ok();

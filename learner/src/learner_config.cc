@@ -1,5 +1,6 @@
 #include "trackgym/learner/learner_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,6 +19,18 @@ std::pair<int, int> ConvOutputSize(const ModelConfig& m) {
     w = (w - m.conv_kernels[i]) / m.conv_strides[i] + 1;
   }
   return {h, w};
+}
+
+std::string NetworkShape(const ModelConfig& m) {
+  std::string conv;
+  for (int c : m.conv_channels) conv += (conv.empty() ? "" : ",") + std::to_string(c);
+  std::string inputs = "depth";
+  if (m.use_rgb) inputs += "+rgb";
+  if (m.use_vector) inputs += "+vector(" + std::to_string(m.vector_dim) + ")";
+  return std::to_string(m.height) + "x" + std::to_string(m.width) + " " + inputs + ", " +
+         std::to_string(m.frame_stack) + " frames, conv [" + conv + "], fc " + std::to_string(m.fc_size) +
+         (m.lstm_size > 0 ? ", LSTM " + std::to_string(m.lstm_size) : ", no LSTM") +
+         (m.dueling ? ", dueling head, " : ", plain head, ") + std::to_string(m.num_actions) + " actions";
 }
 
 void ModelConfig::Validate() const {
@@ -59,12 +72,33 @@ void LearningConfig::Validate() const {
   ConfigCheck(rescaling_epsilon >= 0, "rescaling_epsilon", Str(rescaling_epsilon), "must be >= 0");
   ConfigCheck(huber_delta > 0, "huber_delta", Str(huber_delta), "must be > 0");
   ConfigCheck(learning_rate > 0 && learning_rate < 1, "learning_rate", Str(learning_rate), "must be in (0, 1)");
+  ConfigCheck(learning_rate_decay_updates >= 0, "learning_rate_decay_updates",
+              std::to_string(learning_rate_decay_updates), "must be >= 0 (0: constant learning rate)");
+  if (learning_rate_decay_updates > 0) {
+    ConfigCheck(learning_rate_final > 0 && learning_rate_final <= learning_rate, "learning_rate_final",
+                Str(learning_rate_final), "must be in (0, learning_rate] when learning_rate_decay_updates is set");
+  }
+  ConfigCheck(precision == "float32" || precision == "bfloat16", "precision", precision,
+              "must be float32 or bfloat16");
   ConfigCheck(adam_epsilon > 0, "adam_epsilon", Str(adam_epsilon), "must be > 0");
   ConfigCheck(max_grad_norm > 0, "max_grad_norm", Str(max_grad_norm), "must be > 0");
   ConfigCheck(priority_eta >= 0 && priority_eta <= 1, "priority_eta", Str(priority_eta), "must be in [0, 1]");
   ConfigCheck(target_update_period >= 1, "target_update_period", std::to_string(target_update_period),
               "must be >= 1");
+  ConfigCheck(policy_averaging >= 0 && policy_averaging <= 1, "policy_averaging", Str(policy_averaging),
+              "must be in [0, 1] (0: the online weights)");
   ConfigCheck(threads >= 1 && threads <= 256, "threads", std::to_string(threads), "must be in [1, 256]");
+}
+
+int BurnInSteps(const ModelConfig& model, const LearningConfig& learning) {
+  return model.lstm_size > 0 ? learning.burn_in : 0;
+}
+
+double LearningConfig::LearningRateAt(int64_t update) const {
+  if (learning_rate_decay_updates == 0) return learning_rate;
+  const double progress =
+      std::min(1.0, static_cast<double>(update) / static_cast<double>(learning_rate_decay_updates));
+  return learning_rate + progress * (learning_rate_final - learning_rate);
 }
 
 void ApplyAlgorithmPreset(LearningConfig* learning, ModelConfig* model) {

@@ -24,7 +24,7 @@ QNetworkImpl::QNetworkImpl(const ModelConfig& config) : config_(config) {
   int64_t head_in = config_.fc_size;
   if (config_.lstm_size > 0) {
     lstm_ = register_module(
-        "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(config_.fc_size, config_.lstm_size).batch_first(true)));
+        "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(config_.fc_size, config_.lstm_size)));
     head_in = config_.lstm_size;
   }
   if (config_.dueling) value_ = register_module("value", torch::nn::Linear(head_in, 1));
@@ -45,39 +45,85 @@ torch::nn::Sequential QNetworkImpl::MakeBranch(int in_channels) {
   return branch;
 }
 
-torch::Tensor QNetworkImpl::Stack(const torch::Tensor& frames, int64_t steps) const {
-  const int64_t k = config_.frame_stack;
-  const int64_t b = frames.size(0);
-  // unfold over time: [B, S, C, H, W, K] → [B, S, K, C, H, W] → [B·S, K·C, H, W]
-  torch::Tensor windows = frames.unfold(1, k, 1);
-  TORCH_CHECK(windows.size(1) == steps, "frame stream holds ", frames.size(1), " frames for ", steps,
-              " observations; expected ", steps + k - 1);
-  windows = windows.permute({0, 1, 5, 2, 3, 4});
-  return windows.reshape({b * steps, k * frames.size(2), frames.size(3), frames.size(4)});
+namespace {
+
+// [B, S + K − 1, C, H, W] → [S·B, K·C, H, W] channels-last, row s·B + b
+// stacking frames s .. s + K − 1 of sequence b.
+torch::Tensor StackFrames(const torch::Tensor& frames, int64_t steps, int64_t k) {
+  TORCH_CHECK(frames.dim() == 5 && frames.size(1) == steps + k - 1, "frame stream of shape ", frames.sizes(),
+              " for ", steps, " observations; expected ", steps + k - 1, " frames");
+  const int64_t b = frames.size(0), c = frames.size(2), h = frames.size(3), w = frames.size(4);
+  // Within a sequence the frames are consecutive, so every stack is K·C·H·W
+  // consecutive floats: a view at offset s·C·H·W.
+  const torch::Tensor f = frames.stride(4) == 1 && frames.stride(3) == w && frames.stride(2) == h * w &&
+                                  frames.stride(1) == c * h * w
+                              ? frames
+                              : frames.contiguous();
+  const torch::Tensor stacks =
+      f.as_strided({steps, b, k * c, h, w}, {c * h * w, f.stride(0), h * w, w, 1}, f.storage_offset());
+  // One copy, straight into channels-last order: oneDNN's convolutions, and
+  // above all their backward pass, run 2–3× faster on it (docs/learner.md).
+  return stacks.permute({0, 1, 3, 4, 2}).contiguous().view({steps * b, h, w, k * c}).permute({0, 3, 1, 2});
+}
+
+}  // namespace
+
+StackedInput StackedInput::Observations(int64_t from, int64_t to) const {
+  StackedInput out{depth.slice(0, from * batch, to * batch), {}, {}, batch, to - from};
+  if (rgb.defined()) out.rgb = rgb.slice(0, from * batch, to * batch);
+  if (vector.defined()) out.vector = vector.slice(0, from * batch, to * batch);
+  return out;
+}
+
+StackedInput StackedInput::Rows(const torch::Tensor& rows) const {
+  StackedInput out{depth.index_select(0, rows).contiguous(torch::MemoryFormat::ChannelsLast), {}, {}, rows.size(0),
+                   1};
+  if (rgb.defined()) out.rgb = rgb.index_select(0, rows).contiguous(torch::MemoryFormat::ChannelsLast);
+  if (vector.defined()) out.vector = vector.index_select(0, rows);
+  return out;
+}
+
+StackedInput QNetworkImpl::Stack(const NetworkInput& input) const {
+  const int64_t b = input.depth.size(0);
+  const int64_t steps = input.depth.size(1) - config_.frame_stack + 1;
+  StackedInput out;
+  out.batch = b;
+  out.steps = steps;
+  out.depth = StackFrames(input.depth.unsqueeze(2), steps, config_.frame_stack);
+  if (config_.use_rgb) out.rgb = StackFrames(input.rgb, steps, config_.frame_stack);
+  if (config_.use_vector) {
+    TORCH_CHECK(input.vector.size(1) == steps, "vector input holds ", input.vector.size(1), " steps for ", steps,
+                " observations");
+    out.vector = input.vector.transpose(0, 1).reshape({steps * b, config_.vector_dim});
+  }
+  return out;
+}
+
+torch::Tensor QNetworkImpl::Encode(const StackedInput& input) {
+  std::vector<torch::Tensor> features{depth_branch_->forward(input.depth)};
+  if (config_.use_rgb) features.push_back(rgb_branch_->forward(input.rgb));
+  if (config_.use_vector) features.push_back(vector_scale_.defined() ? input.vector / vector_scale_ : input.vector);
+  return torch::relu(fc_->forward(torch::cat(features, 1)));
+}
+
+std::pair<torch::Tensor, RecurrentState> QNetworkImpl::Recur(const torch::Tensor& features,
+                                                             const RecurrentState& initial) {
+  if (config_.lstm_size == 0) return {features, {}};
+  auto [out, state] = lstm_->forward(features, std::make_tuple(initial.h.unsqueeze(0), initial.c.unsqueeze(0)));
+  return {out, {std::get<0>(state).squeeze(0), std::get<1>(state).squeeze(0)}};
+}
+
+torch::Tensor QNetworkImpl::Head(const torch::Tensor& features) {
+  return config_.dueling ? DuelingAggregate(value_->forward(features), advantage_->forward(features))
+                         : advantage_->forward(features);
 }
 
 std::pair<torch::Tensor, RecurrentState> QNetworkImpl::forward(const NetworkInput& input,
                                                                const RecurrentState& initial) {
-  const int64_t b = input.depth.size(0);
-  const int64_t steps = input.depth.size(1) - config_.frame_stack + 1;
-  std::vector<torch::Tensor> features{depth_branch_->forward(Stack(input.depth.unsqueeze(2), steps))};
-  if (config_.use_rgb) features.push_back(rgb_branch_->forward(Stack(input.rgb, steps)));
-  if (config_.use_vector) {
-    torch::Tensor v = input.vector.reshape({b * steps, config_.vector_dim});
-    features.push_back(vector_scale_.defined() ? v / vector_scale_ : v);
-  }
-  torch::Tensor x = torch::relu(fc_->forward(torch::cat(features, 1))).view({b, steps, config_.fc_size});
-
-  RecurrentState final_state;
-  if (config_.lstm_size > 0) {
-    auto [out, state] = lstm_->forward(x, std::make_tuple(initial.h.unsqueeze(0), initial.c.unsqueeze(0)));
-    x = out;
-    final_state.h = std::get<0>(state).squeeze(0);
-    final_state.c = std::get<1>(state).squeeze(0);
-  }
-  torch::Tensor q = config_.dueling ? DuelingAggregate(value_->forward(x), advantage_->forward(x))
-                                    : advantage_->forward(x);
-  return {q, final_state};
+  const StackedInput stacked = Stack(input);
+  const torch::Tensor features = Encode(stacked).view({stacked.steps, stacked.batch, config_.fc_size});
+  auto [recurrent, state] = Recur(features, initial);
+  return {Head(recurrent).transpose(0, 1), state};
 }
 
 RecurrentState QNetworkImpl::InitialState(int64_t batch) const {

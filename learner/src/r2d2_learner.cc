@@ -1,29 +1,30 @@
 #include "trackgym/learner/r2d2_learner.h"
 
+#include "trackgym/learner/precision_scope.h"
 #include "trackgym/learner/sequence_targets.h"
 
 namespace trackgym::learner {
 
-namespace {
-
-using torch::indexing::None;
 using torch::indexing::Slice;
 
-// Observations [from, to) of a sequence input (frame streams keep their history).
-NetworkInput SliceObservations(const NetworkInput& in, int64_t from, int64_t to, int64_t stack) {
+namespace {
+
+NetworkInput Bfloat16(const NetworkInput& in) {
   NetworkInput out;
-  out.depth = in.depth.index({Slice(), Slice(from, to + stack - 1)});
-  if (in.rgb.defined()) out.rgb = in.rgb.index({Slice(), Slice(from, to + stack - 1)});
-  if (in.vector.defined()) out.vector = in.vector.index({Slice(), Slice(from, to)});
+  out.depth = in.depth.to(torch::kBFloat16);
+  if (in.rgb.defined()) out.rgb = in.rgb.to(torch::kBFloat16);
+  out.vector = in.vector;  // small, and scaled in float32
   return out;
 }
 
-RecurrentState Detached(const RecurrentState& s) {
-  if (!s.h.defined()) return s;
-  return {s.h.detach(), s.c.detach()};
-}
-
 }  // namespace
+
+torch::Tensor LearnedSteps(const TrainingBatch& batch, int burn_in) {
+  const int64_t steps = batch.mask.size(1);
+  torch::Tensor learned = (torch::arange(steps) >= burn_in).unsqueeze(0).expand_as(batch.mask);
+  if (batch.starts_episode.defined()) learned = learned | batch.starts_episode.to(torch::kBool).unsqueeze(1);
+  return batch.mask.to(torch::kFloat) * learned;
+}
 
 R2d2Learner::R2d2Learner(ModelConfig model, LearningConfig learning)
     : model_(std::move(model)), learning_(std::move(learning)) {
@@ -34,42 +35,77 @@ R2d2Learner::R2d2Learner(ModelConfig model, LearningConfig learning)
   target_ = QNetwork(model_);
   CopyParameters(online_, target_);
   for (auto& p : target_->parameters()) p.set_requires_grad(false);
+  if (learning_.policy_averaging > 0) {
+    averaged_ = QNetwork(model_);
+    CopyParameters(online_, averaged_);
+    for (auto& p : averaged_->parameters()) p.set_requires_grad(false);
+  }
   optimizer_ = std::make_unique<torch::optim::Adam>(
       online_->parameters(),
       torch::optim::AdamOptions(learning_.learning_rate).eps(learning_.adam_epsilon));
 }
 
-R2d2Learner::Forward R2d2Learner::Compute(const TrainingBatch& batch) {
-  const int64_t steps = batch.actions.size(1);
-  const int64_t burn = learning_.burn_in;
-  TORCH_CHECK(burn < steps, "burn_in (", burn, ") must be shorter than the sequences (", steps, ")");
-  const int64_t k = model_.frame_stack;
-
-  RecurrentState online_state = batch.initial_state, target_state = batch.initial_state;
+torch::Tensor R2d2Learner::OnlineQ(const StackedInput& observations, const TrainingBatch& batch) {
+  const int64_t b = observations.batch, burn = BurnInSteps(model_, learning_), fc = model_.fc_size;
+  RecurrentState state = batch.initial_state;
+  std::vector<torch::Tensor> q;
   if (burn > 0) {
-    torch::NoGradGuard no_grad;
-    const NetworkInput prefix = SliceObservations(batch.observations, 0, burn, k);
-    online_state = online_->forward(prefix, online_state).second;
-    target_state = target_->forward(prefix, target_state).second;
+    // Burn-in: advances the stored state without gradient, except in the
+    // sequences that start an episode, whose every step is learned.
+    const StackedInput prefix = observations.Observations(0, burn);
+    torch::Tensor features;
+    {
+      torch::NoGradGuard no_grad;
+      features = online_->Encode(prefix);
+    }
+    torch::Tensor starts = batch.starts_episode.defined() ? batch.starts_episode.to(torch::kBool)
+                                                          : torch::zeros({b}, torch::kBool);
+    const torch::Tensor start_index = starts.nonzero().view({-1});
+    if (start_index.numel() > 0) {
+      const torch::Tensor rows = (torch::arange(burn) * b).unsqueeze(1).add(start_index.unsqueeze(0)).view({-1});
+      features = features.index_copy(0, rows, online_->Encode(prefix.Rows(rows)));
+    }
+    auto [out, after] = online_->Recur(features.view({burn, b, fc}), state);
+    q.push_back(online_->Head(out));
+    if (after.h.defined()) {
+      const torch::Tensor keep = starts.unsqueeze(1);
+      state = {torch::where(keep, after.h, after.h.detach()), torch::where(keep, after.c, after.c.detach())};
+    }
   }
-  const NetworkInput rest = SliceObservations(batch.observations, burn, steps + 1, k);
-  const torch::Tensor q_online = online_->forward(rest, Detached(online_state)).first;  // [B, T'+1, A]
+  const StackedInput rest = observations.Observations(burn, observations.steps);
+  q.push_back(online_->Head(online_->Recur(online_->Encode(rest).view({rest.steps, b, fc}), state).first));
+  return torch::cat(q, 0);
+}
+
+R2d2Learner::Forward R2d2Learner::Compute(const TrainingBatch& batch) {
+  const int64_t b = batch.actions.size(0), steps = batch.actions.size(1);
+  TORCH_CHECK(learning_.burn_in < steps, "burn_in (", learning_.burn_in, ") must be shorter than the sequences (",
+              steps, ")");
+  torch::Tensor q_online, q_target;
+  {
+    const PrecisionScope precision(learning_.precision);
+    const bool bf16 = precision.bfloat16();
+    // The frames are stacked once, for both networks (in bfloat16 already
+    // when the networks run in it: half the bytes to copy).
+    const StackedInput observations = online_->Stack(bf16 ? Bfloat16(batch.observations) : batch.observations);
+    q_online = OnlineQ(observations, batch).transpose(0, 1).to(torch::kFloat);  // [B, T + 1, A]
+    torch::NoGradGuard no_grad;
+    // The target network burns in its own state: the whole sequence in one pass.
+    const torch::Tensor features = target_->Encode(observations).view({steps + 1, b, model_.fc_size});
+    q_target = target_->Head(target_->Recur(features, batch.initial_state).first).transpose(0, 1).to(torch::kFloat);
+  }
   torch::Tensor targets;
   {
     torch::NoGradGuard no_grad;
-    const torch::Tensor q_target = target_->forward(rest, target_state).first;
     torch::Tensor values = BootstrapValues(q_online.detach(), q_target, learning_.double_q);
     if (learning_.value_rescaling) values = InverseValueRescale(values, learning_.rescaling_epsilon);
-    const auto learned = Slice(burn, None);
-    targets = NStepTargets(batch.rewards.index({Slice(), learned}), batch.discounts.index({Slice(), learned}),
-                           batch.ends.index({Slice(), learned}), values, learning_.gamma, learning_.n_step);
+    targets = NStepTargets(batch.rewards, batch.discounts, batch.ends, values, learning_.gamma, learning_.n_step);
     if (learning_.value_rescaling) targets = ValueRescale(targets, learning_.rescaling_epsilon);
   }
-  const torch::Tensor actions = batch.actions.index({Slice(), Slice(burn, None)}).unsqueeze(-1);
   Forward f;
-  f.q_taken = q_online.index({Slice(), Slice(0, steps - burn)}).gather(-1, actions).squeeze(-1);
+  f.q_taken = q_online.index({Slice(), Slice(0, steps)}).gather(-1, batch.actions.unsqueeze(-1)).squeeze(-1);
   f.targets = targets;
-  f.mask = batch.mask.index({Slice(), Slice(burn, None)}).to(torch::kFloat);
+  f.mask = LearnedSteps(batch, BurnInSteps(model_, learning_));
   return f;
 }
 
@@ -86,15 +122,25 @@ UpdateResult R2d2Learner::Update(const TrainingBatch& batch) {
   const torch::Tensor per_sequence = SequenceHuberLoss(td, f.mask, learning_.huber_delta);
   const torch::Tensor loss = (batch.is_weights.to(torch::kFloat) * per_sequence).mean();
 
+  const double learning_rate = learning_.LearningRateAt(updates_);
+  static_cast<torch::optim::AdamOptions&>(optimizer_->param_groups()[0].options()).lr(learning_rate);
   optimizer_->zero_grad();
   loss.backward();
   const double grad_norm =
       torch::nn::utils::clip_grad_norm_(online_->parameters(), learning_.max_grad_norm);
   optimizer_->step();
+  if (averaged_) {
+    torch::NoGradGuard no_grad;
+    const auto from = online_->parameters();
+    auto to = averaged_->parameters();
+    for (size_t i = 0; i < to.size(); ++i) to[i].lerp_(from[i], learning_.policy_averaging);
+  }
 
   UpdateResult result;
   result.loss = loss.item<double>();
   result.grad_norm = grad_norm;
+  result.learning_rate = learning_rate;
+  result.learned_steps = static_cast<int64_t>(f.mask.sum().item<double>());
   result.mean_q = ((f.q_taken.detach() * f.mask).sum() / f.mask.sum().clamp_min(1)).item<double>();
   const torch::Tensor priorities = SequencePriorities(td.detach(), f.mask, learning_.priority_eta);
   result.priorities.assign(priorities.data_ptr<float>(), priorities.data_ptr<float>() + priorities.numel());

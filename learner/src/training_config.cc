@@ -26,6 +26,16 @@ void TrainingConfig::Validate() const {
   ConfigCheck(checkpoint_period_s > 0, "checkpoint_period_s", std::to_string(checkpoint_period_s), "must be > 0");
   ConfigCheck(keep_checkpoints >= 1, "keep_checkpoints", std::to_string(keep_checkpoints), "must be >= 1");
   ConfigCheck(max_updates >= 0, "max_updates", std::to_string(max_updates), "must be >= 0");
+  ConfigCheck(max_episodes >= 0, "max_episodes", std::to_string(max_episodes), "must be >= 0 (0: no limit)");
+  for (size_t i = 0; i < checkpoint_at_episodes.size(); ++i) {
+    const int64_t mark = checkpoint_at_episodes[i];
+    const std::string key = "checkpoint_at_episodes";
+    ConfigCheck(mark >= 1, key, std::to_string(mark), "episode counts must be >= 1");
+    ConfigCheck(i == 0 || mark > checkpoint_at_episodes[i - 1], key, std::to_string(mark),
+                "episode counts must be ascending");
+    ConfigCheck(max_episodes == 0 || mark <= max_episodes, key, std::to_string(mark),
+                "is above max_episodes (" + std::to_string(max_episodes) + "): the run ends before it");
+  }
   ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
   ValidateSection("curriculum", curriculum);
   ValidateSection("evaluation", evaluation);

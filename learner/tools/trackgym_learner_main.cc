@@ -10,7 +10,10 @@
 //
 //   trackgym-learner --config run/config.yaml --run-dir run [--resume] [--set key=value]
 //
-// Stops on SIGINT/SIGTERM or after training.max_updates, with a checkpoint.
+// Stops on SIGINT/SIGTERM or after training.max_updates or max_episodes,
+// with a checkpoint. training.checkpoint_at_episodes adds checkpoints at
+// episode counts (marks/episodes-<N>); training.init_from starts a fresh run
+// from another run's network weights.
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -52,7 +55,11 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 // What a resumed run needs besides the learner checkpoint.
 struct TrainingState {
   int curriculum_level = 0;
-  template <typename A> void Serialize(A* a) { a->Visit("curriculum_level", &curriculum_level); }
+  int64_t episodes = 0;  // ended episodes of all actors, the count episode marks follow
+  template <typename A> void Serialize(A* a) {
+    a->Visit("curriculum_level", &curriculum_level);
+    a->Visit("episodes", &episodes);
+  }
   void Validate() const {}
 };
 
@@ -86,7 +93,7 @@ class LearnerApp : public Application {
         status_(participant_, topics::kStatus),
         weights_dtype_(config.training.weights_dtype == "float16" ? BlobDtype::kFloat16 : BlobDtype::kFloat32) {
     fs::create_directories(checkpoint_dir_);
-    if (resume) Resume();
+    if (!resume || !Resume()) InitialWeights();
     metrics_.open(run_dir_ + "/metrics.jsonl", std::ios::app);
     const bool new_episodes_file = !fs::exists(run_dir_ + "/episodes.csv");
     episodes_csv_.open(run_dir_ + "/episodes.csv", std::ios::app);
@@ -108,8 +115,7 @@ class LearnerApp : public Application {
     auto last_batch = Clock::now();
     auto next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(config_.training.checkpoint_period_s));
-    const int64_t max_updates = config_.training.max_updates;
-    while (!stop_.stopped() && (max_updates == 0 || learner_.updates() < max_updates)) {
+    while (!stop_.stopped() && !Finished()) {
       msg::SampleBatch batch;
       const auto wait_start = Clock::now();
       const Status got = batches_.Take(100ms, &batch);
@@ -140,11 +146,29 @@ class LearnerApp : public Application {
   void stop() override { stop_.Stop(); }
 
  private:
-  void Resume() {
+  // training.max_updates or training.max_episodes reached.
+  bool Finished() const {
+    const TrainingConfig& t = config_.training;
+    return (t.max_updates > 0 && learner_.updates() >= t.max_updates) ||
+           (t.max_episodes > 0 && episodes_ >= t.max_episodes);
+  }
+
+  void InitialWeights() {
+    const std::string& from = config_.training.init_from;
+    if (from.empty()) return;
+    if (Status s = learner_.LoadWeights(from); !s.ok()) {
+      throw std::runtime_error("training.init_from " + from + ": " + s.ToString());
+    }
+    spdlog::info("initial network weights from {}", from);
+    Checkpoint();  // checkpoint-0: the transferred policy, evaluated before any training here
+  }
+
+  // False when there is nothing to resume from.
+  bool Resume() {
     const std::string latest = NewestCheckpoint(checkpoint_dir_, kCheckpointMarker);
     if (latest.empty()) {
       spdlog::warn("--resume: no checkpoint in {}; starting fresh", checkpoint_dir_);
-      return;
+      return false;
     }
     if (Status s = learner_.LoadCheckpoint(latest); !s.ok()) {
       throw std::runtime_error("--resume " + latest + ": " + s.ToString());
@@ -154,8 +178,11 @@ class LearnerApp : public Application {
       const auto state = LoadConfig<TrainingState>(state_file, {});
       curriculum_ = CurriculumTracker(config_.training.curriculum, state.curriculum_level,
                                       config_.env.curriculum.max_level);
+      episodes_ = state.episodes;
     }
-    spdlog::info("resumed from {} (update {}, curriculum level {})", latest, learner_.updates(), curriculum_.level());
+    spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_.updates(),
+                 episodes_, curriculum_.level());
+    return true;
   }
 
   uint64_t WeightsVersion() const { return static_cast<uint64_t>(learner_.updates()) + 1; }
@@ -209,8 +236,8 @@ class LearnerApp : public Application {
     period_.mean_q += result.mean_q;
     period_.grad_norm += result.grad_norm;
     period_.policy_lag += lag / static_cast<double>(batch.sequences().size());
-    period_.learned_steps +=
-        training.mask.narrow(1, config_.learner.burn_in, training.mask.size(1) - config_.learner.burn_in).sum().item<double>();
+    period_.learned_steps += static_cast<double>(result.learned_steps);
+    learning_rate_ = result.learning_rate;
     table_size_ = batch.table_size();
   }
 
@@ -223,11 +250,28 @@ class LearnerApp : public Application {
                     << r.episode_return() << ',' << r.steps() << ',' << (r.success() ? 1 : 0) << ','
                     << TerminationName(static_cast<Termination>(r.termination())) << ',' << r.curriculum_level()
                     << ',' << r.weights_version() << '\n';
+      ++episodes_;
       if (curriculum_.Observe(r.success(), static_cast<int>(r.curriculum_level()))) {
         spdlog::info("curriculum level {} (after {} episodes)", curriculum_.level(), curriculum_.episodes());
         PublishCurriculum();
         SaveTrainingState();
       }
+      SaveEpisodeMarks();
+    }
+  }
+
+  // A checkpoint at each training.checkpoint_at_episodes count reached.
+  void SaveEpisodeMarks() {
+    for (int64_t mark : config_.training.checkpoint_at_episodes) {
+      if (episodes_ < mark) break;
+      const std::string path = run_dir_ + "/marks/episodes-" + std::to_string(mark);
+      if (fs::exists(path)) continue;
+      fs::create_directories(run_dir_ + "/marks");
+      if (Status s = learner_.SaveCheckpoint(path); !s.ok()) {
+        spdlog::error("episode-mark checkpoint {} failed: {}", path, s.ToString());
+        continue;
+      }
+      spdlog::info("episode-mark checkpoint {} (update {})", path, learner_.updates());
     }
   }
 
@@ -250,9 +294,10 @@ class LearnerApp : public Application {
         {"loss", period_.loss / n},
         {"mean_q", period_.mean_q / n},
         {"grad_norm", period_.grad_norm / n},
+        {"learning_rate", learning_rate_},
         {"policy_lag_updates", period_.policy_lag / n},
         {"weights_version", static_cast<double>(weights_version_)},
-        {"episodes", static_cast<double>(curriculum_.episodes())},
+        {"episodes", static_cast<double>(episodes_)},
         {"success_rate", RecentSuccessRate()},
         {"curriculum_level", static_cast<double>(curriculum_.level())},
         {"level_success_rate", curriculum_.success_rate()},
@@ -271,6 +316,7 @@ class LearnerApp : public Application {
   void SaveTrainingState() {
     TrainingState state;
     state.curriculum_level = curriculum_.level();
+    state.episodes = episodes_;
     const std::string path = run_dir_ + "/training_state.yaml";
     {
       std::ofstream out(path + ".tmp");
@@ -327,6 +373,8 @@ class LearnerApp : public Application {
   uint64_t weights_version_ = 0;
   uint64_t table_size_ = 0;
   uint64_t bad_batches_ = 0;
+  int64_t episodes_ = 0;
+  double learning_rate_ = config_.learner.LearningRateAt(0);
 };
 
 }  // namespace
@@ -348,6 +396,7 @@ int main(int argc, char** argv) {
     const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-learner");
     torch::set_num_threads(config.learner.threads);
+    torch::manual_seed(config.learner.seed);  // the networks' initial weights
     trackgym::learner::LearnerApp app(config, run_dir, resume);
     return trackgym::RunUntilShutdownSignal(app);
   });

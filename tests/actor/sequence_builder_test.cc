@@ -120,19 +120,31 @@ TEST(SequenceBuilderTest, ShortEpisodeBecomesOneShortSequence) {
   EXPECT_EQ(ValidateSequence(seqs[0]), "");
 }
 
-TEST(SequenceBuilderTest, InitialPriorityIsEtaMaxPlusMeanOfOneStepTdErrorsAfterBurnIn) {
-  SequenceBuilder b(Config());
-  const auto seqs = RunEpisode(b, 5, StepEnd::kTruncated);
-  // Q(o_t, a) = t(a+1)/10, a_t = t % 6, r_t = t/10, γ = 0.9, burn-in 2: steps 2, 3, 4.
+// η max + (1 − η) mean of the one-step TD errors of steps [from, to) of RunEpisode.
+double ExpectedPriority(int from, int to) {
   std::vector<double> td;
-  for (int t = 2; t < 5; ++t) {
+  for (int t = from; t < to; ++t) {
     const double max_next = (t + 1) * 6 / 10.0;
     const double taken = t * (t % 6 + 1) / 10.0;
     td.push_back(std::abs(t / 10.0 + 0.9 * max_next - taken));
   }
   const double max_td = *std::max_element(td.begin(), td.end());
-  const double mean_td = (td[0] + td[1] + td[2]) / 3;
-  EXPECT_NEAR(seqs[0].initial_priority(), 0.9 * max_td + 0.1 * mean_td, 1e-5);
+  double sum = 0;
+  for (double d : td) sum += d;
+  return 0.9 * max_td + 0.1 * sum / static_cast<double>(td.size());
+}
+
+TEST(SequenceBuilderTest, InitialPriorityIsEtaMaxPlusMeanOfOneStepTdErrorsOfTheLearnedSteps) {
+  SequenceBuilder b(Config());
+  // Q(o_t, a) = t(a+1)/10, a_t = t % 6, r_t = t/10, γ = 0.9, length 8, period 4, burn-in 2.
+  const auto seqs = RunEpisode(b, 12, StepEnd::kTruncated);
+  ASSERT_EQ(seqs.size(), 2u);
+  ASSERT_EQ(seqs[0].first_step(), 0u);
+  ASSERT_EQ(seqs[1].first_step(), 4u);
+  // The episode's first sequence starts from the true zero state: all its steps are learned.
+  EXPECT_NEAR(seqs[0].initial_priority(), ExpectedPriority(0, 8), 1e-5);
+  // A later one burns in steps 4 and 5 first.
+  EXPECT_NEAR(seqs[1].initial_priority(), ExpectedPriority(6, 12), 1e-5);
 }
 
 TEST(SequenceBuilderTest, TerminalStepDoesNotBootstrap) {

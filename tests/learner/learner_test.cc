@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -18,17 +19,110 @@ using testing::RandomBatch;
 using testing::TinyLearning;
 using testing::TinyModel;
 
+// Every parameter of `network`, flattened into one tensor.
+torch::Tensor ExportWeightsTensor(const QNetwork& network) {
+  std::vector<torch::Tensor> flat;
+  for (const auto& p : network->parameters()) flat.push_back(p.detach().reshape({-1}));
+  return torch::cat(flat);
+}
+
 TEST(R2d2LearnerTest, BurnInStepsContributeNoLoss) {
   torch::manual_seed(1);
   R2d2Learner learner(TinyModel(), TinyLearning());  // burn_in 2
   TrainingBatch batch = RandomBatch(TinyModel(), 4, 6, 2);
   const torch::Tensor td = learner.TdErrors(batch);
-  EXPECT_EQ(td.size(1), 4) << "T − burn_in learned steps";
+  ASSERT_EQ(td.size(1), 6);
+  EXPECT_TRUE(torch::equal(td.slice(1, 0, 2), torch::zeros({4, 2}))) << "burn-in steps are not learned";
   batch.rewards.slice(1, 0, 2).fill_(1000);
   batch.actions.slice(1, 0, 2).fill_(3);
   EXPECT_TRUE(torch::equal(learner.TdErrors(batch), td));
   batch.rewards.select(1, 2).fill_(1000);  // the first learned step does count
   EXPECT_FALSE(torch::equal(learner.TdErrors(batch), td));
+}
+
+TEST(R2d2LearnerTest, ASequenceThatStartsAnEpisodeLearnsEveryStep) {
+  torch::manual_seed(1);
+  R2d2Learner learner(TinyModel(), TinyLearning());  // burn_in 2
+  TrainingBatch batch = RandomBatch(TinyModel(), 3, 6, 2);
+  batch.initial_state.h[1].zero_();  // an episode's first sequence carries the zero state
+  batch.initial_state.c[1].zero_();
+  batch.starts_episode = torch::tensor({false, true, false});
+  EXPECT_TRUE(torch::equal(LearnedSteps(batch, 2).sum(1), torch::tensor({4.0f, 6.0f, 4.0f})));
+  const torch::Tensor td = learner.TdErrors(batch);
+  EXPECT_EQ(td[1].slice(0, 0, 2).abs().min().item<float>() > 0, true) << td;
+  EXPECT_TRUE(torch::equal(td[0].slice(0, 0, 2), torch::zeros({2})));
+  // Its Q-values are those of the same sequence without burn-in.
+  LearningConfig no_burn_in = TinyLearning();
+  no_burn_in.burn_in = 0;
+  torch::manual_seed(1);
+  R2d2Learner same(TinyModel(), no_burn_in);  // the same initial weights
+  ASSERT_EQ(ExportWeights(same.online()).bytes, ExportWeights(learner.online()).bytes);
+  EXPECT_TRUE(torch::allclose(same.TdErrors(batch)[1], td[1], 1e-5, 1e-6));
+
+  // Its burn-in steps alone move the weights; another sequence's do not.
+  batch.mask.slice(1, 2).zero_();
+  const auto before = ExportWeights(learner.online()).bytes;
+  batch.starts_episode = torch::tensor({false, false, false});
+  EXPECT_EQ(learner.Update(batch).grad_norm, 0.0);
+  EXPECT_EQ(ExportWeights(learner.online()).bytes, before);
+  batch.starts_episode = torch::tensor({false, true, false});
+  const UpdateResult result = learner.Update(batch);
+  EXPECT_GT(result.grad_norm, 0.0);
+  EXPECT_EQ(result.learned_steps, 2);
+  EXPECT_NE(ExportWeights(learner.online()).bytes, before);
+}
+
+TEST(R2d2LearnerTest, WithoutAnLstmThereIsNothingToBurnInAndEveryStepIsLearned) {
+  ModelConfig model = TinyModel();
+  model.lstm_size = 0;
+  R2d2Learner learner(model, TinyLearning());  // burn_in 2, ignored
+  const torch::Tensor td = learner.TdErrors(RandomBatch(model, 3, 6, 2));
+  EXPECT_GT(td.slice(1, 0, 2).abs().min().item<float>(), 0) << td;
+}
+
+TEST(R2d2LearnerTest, LearningRateFallsLinearlyToItsFinalValueThenStays) {
+  LearningConfig learning = TinyLearning();
+  learning.learning_rate = 1e-3;
+  learning.learning_rate_final = 1e-4;
+  learning.learning_rate_decay_updates = 4;
+  R2d2Learner learner(TinyModel(), learning);
+  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 4);
+  const double expected[] = {1e-3, 7.75e-4, 5.5e-4, 3.25e-4, 1e-4, 1e-4};
+  for (double lr : expected) EXPECT_NEAR(learner.Update(batch).learning_rate, lr, 1e-12);
+}
+
+TEST(R2d2LearnerTest, Bfloat16PassesGiveTheFloat32ValuesWithinBfloat16Precision) {
+  torch::manual_seed(3);
+  LearningConfig float32 = TinyLearning(), bfloat16 = TinyLearning();
+  bfloat16.precision = "bfloat16";
+  R2d2Learner a(TinyModel(), float32);
+  torch::manual_seed(3);
+  R2d2Learner b(TinyModel(), bfloat16);
+  const TrainingBatch batch = RandomBatch(TinyModel(), 4, 6, 5);
+  const torch::Tensor ta = a.TdErrors(batch), tb = b.TdErrors(batch);
+  EXPECT_EQ(tb.dtype(), torch::kFloat);
+  EXPECT_FALSE(torch::equal(ta, tb)) << "the passes did run in bfloat16";
+  // bfloat16 keeps 8 significant bits: a few parts in a thousand per layer.
+  EXPECT_TRUE(torch::allclose(ta, tb, 0.05, 0.05)) << (ta - tb).abs().max();
+  const UpdateResult r = b.Update(batch);
+  EXPECT_TRUE(std::isfinite(r.loss));
+  EXPECT_GT(r.grad_norm, 0);
+}
+
+TEST(R2d2LearnerTest, ThePolicyIsTheMovingAverageOfTheOnlineWeights) {
+  LearningConfig learning = TinyLearning();
+  learning.policy_averaging = 0.25;
+  R2d2Learner learner(TinyModel(), learning);
+  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 4);
+  torch::Tensor expected = ExportWeightsTensor(learner.online());
+  for (int i = 0; i < 3; ++i) {
+    learner.Update(batch);
+    expected = expected + 0.25 * (ExportWeightsTensor(learner.online()) - expected);
+  }
+  EXPECT_TRUE(torch::allclose(ExportWeightsTensor(learner.policy()), expected, 1e-5, 1e-7));
+  EXPECT_FALSE(torch::equal(ExportWeightsTensor(learner.policy()), ExportWeightsTensor(learner.online())));
+  R2d2Learner plain(TinyModel(), TinyLearning());
+  EXPECT_EQ(plain.policy().get(), plain.online().get()) << "without averaging the policy is the online network";
 }
 
 TEST(R2d2LearnerTest, LossIsTheImportanceWeightedMeanAndPrioritiesFollowEta) {
@@ -39,7 +133,7 @@ TEST(R2d2LearnerTest, LossIsTheImportanceWeightedMeanAndPrioritiesFollowEta) {
   batch.is_weights = torch::tensor({1.0f, 0.25f, 0.0f});
   batch.mask[0].slice(0, 4).zero_();  // padding at the end of sequence 0
   const torch::Tensor td = learner.TdErrors(batch);
-  const torch::Tensor mask = batch.mask.slice(1, learning.burn_in);
+  const torch::Tensor mask = LearnedSteps(batch, learning.burn_in);
   const torch::Tensor per_sequence = SequenceHuberLoss(td, mask, learning.huber_delta);
   const double expected_loss = ((batch.is_weights * per_sequence).sum() / 3).item<double>();
   const torch::Tensor expected_priorities = SequencePriorities(td, mask, 0.9);
@@ -72,22 +166,26 @@ class CheckpointTest : public ::testing::Test {
 
 TEST_F(CheckpointTest, ResumingContinuesBitExact) {
   torch::manual_seed(5);
-  R2d2Learner a(TinyModel(), TinyLearning());
+  LearningConfig learning = TinyLearning();
+  learning.policy_averaging = 0.1;
+  R2d2Learner a(TinyModel(), learning);
   const TrainingBatch b1 = RandomBatch(TinyModel(), 2, 6, 6), b2 = RandomBatch(TinyModel(), 2, 6, 7);
   for (int i = 0; i < 3; ++i) a.Update(b1);
   ASSERT_TRUE(a.SaveCheckpoint(Path("ckpt")).ok());
 
   torch::manual_seed(99);  // a fresh learner with other weights
-  R2d2Learner b(TinyModel(), TinyLearning());
+  R2d2Learner b(TinyModel(), learning);
   ASSERT_TRUE(b.LoadCheckpoint(Path("ckpt")).ok());
   EXPECT_EQ(b.updates(), 3);
   EXPECT_EQ(ExportWeights(b.online()).bytes, ExportWeights(a.online()).bytes);
   EXPECT_EQ(ExportWeights(b.target()).bytes, ExportWeights(a.target()).bytes);
+  EXPECT_EQ(ExportWeights(b.policy()).bytes, ExportWeights(a.policy()).bytes) << "the averaged policy too";
   for (int i = 0; i < 2; ++i) {
     const UpdateResult ra = a.Update(b2), rb = b.Update(b2);
     EXPECT_EQ(ra.loss, rb.loss);
   }
   EXPECT_EQ(ExportWeights(b.online()).bytes, ExportWeights(a.online()).bytes) << "optimizer state restored";
+  EXPECT_EQ(ExportWeights(b.policy()).bytes, ExportWeights(a.policy()).bytes);
 }
 
 TEST_F(CheckpointTest, TruncatedCorruptOrIncompleteCheckpointsAreRefused) {

@@ -64,11 +64,29 @@ struct LearningConfig {
   double rescaling_epsilon = 1e-3;
   double huber_delta = 1.0;
   double learning_rate = 1e-4;
+  // The learning rate falls linearly from learning_rate to
+  // learning_rate_final over the first learning_rate_decay_updates updates,
+  // then stays there; 0: constant. Late updates then move the greedy policy
+  // less, so that checkpoints minutes apart agree (docs/results.md).
+  double learning_rate_final = 0;
+  int64_t learning_rate_decay_updates = 0;
   double adam_epsilon = 1e-3;
   double max_grad_norm = 40.0;
   double priority_eta = 0.9;        // priority = η max|δ| + (1 − η) mean|δ|
   int target_update_period = 1000;  // updates between target-network copies
+  // The policy a checkpoint is evaluated and deployed with: an exponential
+  // moving average of the online weights, moved this fraction of the way
+  // after every update (1/τ updates of memory); 0: the online weights
+  // themselves. Averaging takes out the update-to-update noise that flips
+  // the greedy action where two Q-values are close. Actors act with the
+  // online weights either way.
+  double policy_averaging = 0;
   int threads = 2;                  // LibTorch intra-op threads for learning
+  // Network passes in "float32", or "bfloat16" (CPU autocast: convolutions,
+  // LSTM and linear layers in bfloat16; parameters, optimizer and loss in
+  // float32).
+  std::string precision = "float32";
+  uint64_t seed = 1;                // network initialisation
 
   template <typename A> void Serialize(A* a) {
     a->Visit("algorithm", &algorithm);
@@ -80,17 +98,32 @@ struct LearningConfig {
     a->Visit("rescaling_epsilon", &rescaling_epsilon);
     a->Visit("huber_delta", &huber_delta);
     a->Visit("learning_rate", &learning_rate);
+    a->Visit("learning_rate_final", &learning_rate_final);
+    a->Visit("learning_rate_decay_updates", &learning_rate_decay_updates);
     a->Visit("adam_epsilon", &adam_epsilon);
     a->Visit("max_grad_norm", &max_grad_norm);
     a->Visit("priority_eta", &priority_eta);
     a->Visit("target_update_period", &target_update_period);
+    a->Visit("policy_averaging", &policy_averaging);
     a->Visit("threads", &threads);
+    a->Visit("precision", &precision);
+    a->Visit("seed", &seed);
   }
+  // The learning rate of update number `update` (0-based).
+  double LearningRateAt(int64_t update) const;
   void Validate() const;
 };
 
+// The burn-in steps a sequence of this network has: learning.burn_in with an
+// LSTM; 0 without one, which has no state to warm up (every step is learned).
+int BurnInSteps(const ModelConfig& model, const LearningConfig& learning);
+
 // Applies `learning->algorithm` (unless "custom") to both sections.
 void ApplyAlgorithmPreset(LearningConfig* learning, ModelConfig* model);
+
+// The network's shape in words, e.g. "45x128 depth+rgb+vector(10), conv
+// [16,32,32], fc 128, LSTM 128, dueling head, 6 actions", for messages.
+std::string NetworkShape(const ModelConfig& model);
 
 // Output height/width of the conv stack for an input of height×width.
 std::pair<int, int> ConvOutputSize(const ModelConfig& model);

@@ -10,6 +10,10 @@
 // before the first observation are the history), so overlapping stacks are
 // never stored twice. Output: Q-values [B, S, A] and the LSTM state after
 // the last observation. Not thread-safe; one module per thread.
+//
+// forward() is the composition Stack → Encode → Recur → Head; the learner
+// calls the parts itself, to stack a batch's frames once for both networks
+// and to run the burn-in and the learned steps of one pass separately.
 
 #include <torch/torch.h>
 
@@ -28,12 +32,37 @@ struct NetworkInput {
   torch::Tensor vector;
 };
 
+// The frame stacks of B sequences of S observations, time-major: row s·B + b
+// is observation s of sequence b, so observations [from, to) of every
+// sequence are the contiguous rows [from·B, to·B).
+struct StackedInput {
+  torch::Tensor depth;   // [S·B, K, H, W], channels-last
+  torch::Tensor rgb;     // [S·B, 3K, H, W], channels-last; undefined without use_rgb
+  torch::Tensor vector;  // [S·B, V]; undefined without use_vector
+  int64_t batch = 0;     // B
+  int64_t steps = 0;     // S
+
+  StackedInput Observations(int64_t from, int64_t to) const;
+  // The rows `rows` (int64 [N]) as N sequences of one observation each.
+  StackedInput Rows(const torch::Tensor& rows) const;
+};
+
 class QNetworkImpl : public torch::nn::Module {
  public:
   explicit QNetworkImpl(const ModelConfig& config);
 
   std::pair<torch::Tensor, RecurrentState> forward(const NetworkInput& input,
                                                    const RecurrentState& initial);
+  // [B, S + K − 1, ...] streams → their frame stacks (one copy per stream).
+  StackedInput Stack(const NetworkInput& input) const;
+  // CNN branches, vector input and the fully connected layer: [S·B, fc_size].
+  torch::Tensor Encode(const StackedInput& input);
+  // The LSTM over time-major features [S, B, fc_size] from `initial`
+  // (identity without LSTM): [S, B, lstm_size] and the state after step S.
+  std::pair<torch::Tensor, RecurrentState> Recur(const torch::Tensor& features, const RecurrentState& initial);
+  // Q-values [..., A] from recurrent features [..., lstm_size or fc_size].
+  torch::Tensor Head(const torch::Tensor& features);
+
   // Zeros for `batch` sequences (undefined tensors without LSTM).
   RecurrentState InitialState(int64_t batch) const;
 
@@ -41,8 +70,6 @@ class QNetworkImpl : public torch::nn::Module {
 
  private:
   torch::nn::Sequential MakeBranch(int in_channels);
-  // [B, S + K − 1, C, H, W] → [B·S, K·C, H, W]
-  torch::Tensor Stack(const torch::Tensor& frames, int64_t steps) const;
 
   ModelConfig config_;
   torch::Tensor vector_scale_;  // [V]; a constant of the config, not a parameter

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace trackgym::learner {
 
@@ -52,6 +53,17 @@ struct TrainingConfig {
   double checkpoint_period_s = 300;
   int keep_checkpoints = 2;
   int64_t max_updates = 0;        // stop after this many updates; 0: until stopped
+  // Stop once this many episodes (of all actors) have ended; 0: until stopped.
+  // The paper counts training in episodes, not minutes.
+  int64_t max_episodes = 0;
+  // Besides the timed checkpoints: one at each of these episode counts
+  // (ascending), as marks/episodes-<N> in the run directory, never pruned.
+  std::vector<int64_t> checkpoint_at_episodes;
+  // A learner checkpoint whose network weights (online and target) start a
+  // fresh run — transfer learning; optimizer, counters, replay and curriculum
+  // start afresh. "" : random initial weights. A resumed run continues from
+  // its own checkpoints instead.
+  std::string init_from;
   double status_period_s = 1.0;
   CurriculumSchedule curriculum;
   EvaluationSchedule evaluation;
@@ -64,6 +76,9 @@ struct TrainingConfig {
     a->Visit("checkpoint_period_s", &checkpoint_period_s);
     a->Visit("keep_checkpoints", &keep_checkpoints);
     a->Visit("max_updates", &max_updates);
+    a->Visit("max_episodes", &max_episodes);
+    a->Visit("checkpoint_at_episodes", &checkpoint_at_episodes);
+    a->Visit("init_from", &init_from);
     a->Visit("status_period_s", &status_period_s);
     a->Visit("curriculum", &curriculum);
     a->Visit("evaluation", &evaluation);
