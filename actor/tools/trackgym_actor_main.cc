@@ -18,6 +18,7 @@
 
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/actor/epsilon_schedule.h"
+#include "trackgym/actor/run_seeds.h"
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/memory_reuse.h"
@@ -43,7 +44,7 @@ class ActorApp : public Application {
         actor_id_(actor_id),
         max_episodes_(max_episodes),
         instance_("actor-" + std::to_string(actor_id)),
-        runner_(config, actor_id, config.actor.seed * 7919 + static_cast<uint64_t>(actor_id)),
+        runner_(config, actor_id, ExplorationSeed(config.actor.seed, actor_id)),
         epsilon_(config.actor, actor_id, num_actors),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_)),
         experience_(participant_, topics::kExperience),
@@ -164,7 +165,7 @@ class ActorApp : public Application {
       return !stop_.stopped();
     };
     const std::optional<sim::StepResult> last =
-        runner_.Run(episode_id, config_.actor.seed ^ (episode_id * 0x9E3779B97F4A7C15ull),
+        runner_.Run(episode_id, EpisodeSeed(config_.actor.seed, actor_id_, static_cast<uint64_t>(episodes_)),
                     epsilon_.Value(runner_.env_steps()), hooks);
     if (!last) return false;
     PublishResult(episode_id, *last);

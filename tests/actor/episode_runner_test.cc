@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 #include "log_guard.h"
 #include "tiny_config.h"
 #include "trackgym/actor/episode_runner.h"
+#include "trackgym/actor/run_seeds.h"
 #include "trackgym/common/message_validation.h"
 
 namespace trackgym::actor {
@@ -103,6 +105,49 @@ TEST_F(EpisodeRunnerTest, ExtendedExplorationHoldsRandomActions) {
   config.actor.exploration_max_duration = 10;
   config.actor.exploration_duration_exponent = 0.5;  // mean run 4.5 steps
   EXPECT_GT(RepeatedActionFraction(config, 8), 0.6) << "εz-greedy: runs of one action";
+}
+
+// What actor `actor_id` of a run seeded `run_seed` does in its first
+// `episodes` episodes, as the actor process seeds them: every action and reward.
+std::vector<float> FirstEpisodes(const TrackGymConfig& config, uint64_t run_seed, int actor_id, int episodes) {
+  torch::manual_seed(run_seed);  // as the learner initialises the weights the actor receives
+  EpisodeRunner runner(config, actor_id, ExplorationSeed(run_seed, actor_id));
+  std::vector<float> trace;
+  for (int e = 0; e < episodes; ++e) {
+    EpisodeHooks hooks;
+    hooks.publish = [&](std::vector<msg::Sequence>&& completed) {
+      for (const auto& s : completed) {
+        for (uint32_t t = 0; t < s.num_steps(); ++t) {
+          trace.push_back(static_cast<float>(s.actions()[t]));
+          trace.push_back(s.rewards()[t]);
+        }
+      }
+      return true;
+    };
+    const auto last = runner.Run(static_cast<uint64_t>(e), EpisodeSeed(run_seed, actor_id, e), 0.3, hooks);
+    EXPECT_TRUE(last.has_value());
+  }
+  return trace;
+}
+
+TEST_F(EpisodeRunnerTest, TheSameRunSeedPlaysTheSameFirstEpisodes) {
+  const TrackGymConfig config = TinyConfig();
+  const std::vector<float> first = FirstEpisodes(config, 7, 1, 2);
+  EXPECT_FALSE(first.empty());
+  EXPECT_EQ(FirstEpisodes(config, 7, 1, 2), first);
+  EXPECT_NE(FirstEpisodes(config, 8, 1, 2), first) << "another run seed";
+  EXPECT_NE(FirstEpisodes(config, 7, 0, 2), first) << "another actor of the same run";
+}
+
+TEST(RunSeedsTest, EpisodeSeedsDifferAcrossEpisodesActorsAndRuns) {
+  std::set<uint64_t> seeds;
+  for (uint64_t run = 1; run <= 3; ++run) {
+    for (int actor = 0; actor < 4; ++actor) {
+      for (uint64_t e = 0; e < 100; ++e) seeds.insert(EpisodeSeed(run, actor, e));
+    }
+  }
+  EXPECT_EQ(seeds.size(), 3u * 4u * 100u);
+  EXPECT_EQ(EpisodeSeed(5, 2, 9), EpisodeSeed(5, 2, 9));
 }
 
 }  // namespace
