@@ -39,7 +39,18 @@ model:
 learner:
   value_rescaling: true
   learning_rate: 2.5e-4
+  # Falls to a fifth over the first 20,000 updates (~an hour here): late
+  # updates then move the greedy policy less (docs/results.md, session 10).
+  learning_rate_final: 5.0e-5
+  learning_rate_decay_updates: 20000
   target_update_period: 200
+  # Checkpoints are evaluated with a moving average of the online weights
+  # over ~500 updates (~2 minutes): single snapshots of the online network
+  # swung by 20–50 points between checkpoints minutes apart.
+  policy_averaging: 0.002
+  # bfloat16 network passes (this CPU has AVX512-BF16): 1.6x the updates/s
+  # of float32 (docs/learner.md).
+  precision: bfloat16
 actor:
   # With the launcher's default 2 actors, Ape-X's alpha of 7 gives ε = 0.4
   # and 0.0007; alpha 3 gives 0.4 and 0.026.
@@ -56,6 +67,10 @@ replay:
     # what it had learned; with 12, also one of two (docs/results.md, runs 4–7).
     max_steps: 100000
     min_size_to_sample: 200
+    # The IS exponent σ reaches 1 (full correction, eq. 9) after 500,000
+    # sampled sequences, within an hour here; the default 2,000,000 left it
+    # near 0.5 at the end of a run.
+    importance_anneal_samples: 500000
 training:
   curriculum:
     enabled: false

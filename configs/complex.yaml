@@ -1,12 +1,38 @@
-# The complex scene (the paper's Fig. 2b): many obstacles generated from the
-# seed, the target often occluded. Start from weights trained on basic.
+# The complex scene (the paper's Fig. 2b): 40 obstacles generated from each
+# episode's seed, among which the target is often occluded; the target moves
+# between random waypoints, starts close and is placed farther away as the
+# success rate rises (the curriculum). Trains the basic preset's network with
+# its settings, so a basic checkpoint transfers as it is:
+#   trackgym train --config configs/complex.yaml --init-from runs/BASIC
+# The exact task: docs/table1.md ("The complex task").
+base: basic.yaml
 env:
   scene:
     kind: complex
     variant: outdoor
     num_obstacles: 40
   target:
-    behavior: patrol
+    # Flies between 4 random waypoints 2–15 m from its start, at 0.5 m/s
+    # (+0.2 m/s per curriculum level).
+    behavior: random_waypoints
     speed: 0.5
-  reward:
-    kind: cascade
+  # Level 0 is the basic task (6–15 m, up to 45° off the heading); each level
+  # adds 5 m, 30° and 0.2 m/s, up to 21–30 m and 135° at level 3.
+  curriculum:
+    max_level: 3
+    min_distance: 6
+    max_distance: 15
+    min_distance_step: 5
+    distance_step: 5
+    bearing_deg: 45
+    bearing_step_deg: 30
+    speed_step: 0.2
+  max_steps: 150
+training:
+  curriculum:
+    enabled: true
+    success_threshold: 0.6
+    window: 200
+  # Checkpoints are judged on the hardest level, the task the curriculum leads to.
+  evaluation:
+    level: 3

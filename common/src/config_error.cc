@@ -11,6 +11,7 @@ ConfigError::ConfigError(std::string key, std::string value, std::string reason,
 
 std::string ConfigError::Format(const std::string& key, const std::string& value,
                                 const std::string& reason, const std::string& source) {
+  if (key.empty()) return source.empty() ? reason : source + ": " + reason;  // about a whole file
   std::string text = "config key '" + key + "'";
   if (!value.empty()) text += " = '" + value + "'";
   text += ": " + reason;

@@ -42,4 +42,30 @@ YAML::Node LoadYamlFile(const std::string& path) {
   }
 }
 
+std::vector<std::pair<std::string, YAML::Node>> LoadYamlFileWithBases(const std::string& path) {
+  constexpr int kMaxDepth = 16;
+  std::vector<std::pair<std::string, YAML::Node>> chain;
+  std::string file = path;
+  while (true) {
+    YAML::Node root = LoadYamlFile(file);
+    std::string base;
+    if (root.IsMap() && root["base"]) {
+      const YAML::Node b = root["base"];
+      if (!b.IsScalar() || b.Scalar().empty()) throw ConfigError("base", "", "must name a config file", file);
+      base = (std::filesystem::path(file).parent_path() / b.Scalar()).lexically_normal().string();
+      root.remove("base");
+    }
+    chain.emplace_back(file, root);
+    if (base.empty()) break;
+    for (const auto& [seen, node] : chain) {
+      if (std::filesystem::exists(base) && std::filesystem::equivalent(seen, base)) {
+        throw ConfigError("base", base, "makes a cycle of base files", file);
+      }
+    }
+    if (chain.size() > kMaxDepth) throw ConfigError("base", base, "nests too deep", file);
+    file = base;
+  }
+  return {chain.rbegin(), chain.rend()};
+}
+
 }  // namespace trackgym

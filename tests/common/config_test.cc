@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "child_process.h"
@@ -113,11 +114,37 @@ TEST_F(ConfigTest, WrittenDefaultsOfTheRealConfigLoadBack) {
 }
 
 TEST_F(ConfigTest, ShippedPresetsLoad) {
+  const std::string configs = std::string(TRACKGYM_SOURCE_DIR) + "/configs/";
+  const auto basic = LoadConfig<TrackGymConfig>(configs + "basic.yaml");
   for (const char* name : {"basic", "complex", "complex_indoor"}) {
-    const auto config =
-        LoadConfig<TrackGymConfig>(std::string(TRACKGYM_SOURCE_DIR) + "/configs/" + name + ".yaml");
+    const auto config = LoadConfig<TrackGymConfig>(configs + name + ".yaml");
     EXPECT_EQ(config.env.scene.kind, name == std::string("basic") ? "basic" : "complex") << name;
+    // One network and one way of learning, so that basic weights transfer as they are.
+    EXPECT_EQ(ConfigToYaml(config.model), ConfigToYaml(basic.model)) << name;
+    EXPECT_EQ(ConfigToYaml(config.learner), ConfigToYaml(basic.learner)) << name;
   }
+  EXPECT_EQ(LoadConfig<TrackGymConfig>(configs + "complex_indoor.yaml").env.scene.variant, "indoor");
+}
+
+TEST_F(ConfigTest, APresetChangesOnlyWhatItNamesOfItsBase) {
+  const std::string base = Write("transport:\n  domain_id: 4\n  udp_buffer_kb: 512\nlogging:\n  level: debug\n");
+  const std::string name = std::filesystem::path(base).filename().string();
+  const std::string middle = Write("base: " + name + "\ntransport:\n  domain_id: 5\n");
+  const auto config =
+      LoadConfig<TrackGymConfig>(Write("base: " + std::filesystem::path(middle).filename().string() +
+                                       "\nlogging:\n  level: warn\n"));
+  EXPECT_EQ(config.transport.domain_id, 5);
+  EXPECT_EQ(config.transport.udp_buffer_kb, 512);
+  EXPECT_EQ(config.logging.level, "warn");
+
+  const std::string bad_base = Write("transport:\n  domian_id: 1\n");
+  const ConfigError in_base = LoadError("base: " + std::filesystem::path(bad_base).filename().string());
+  EXPECT_EQ(in_base.key(), "transport.domian_id");
+  EXPECT_EQ(in_base.source(), bad_base) << "names the base file, not the preset";
+  const std::string self = dir_.path() + "/config" + std::to_string(files_) + ".yaml";
+  EXPECT_NE(LoadError("base: " + std::filesystem::path(self).filename().string()).reason().find("cycle"),
+            std::string::npos);
+  EXPECT_NE(LoadError("base: absent.yaml").reason().find("not found"), std::string::npos);
 }
 
 TEST_F(ConfigTest, UnknownKeyNamesKeyAndFile) {

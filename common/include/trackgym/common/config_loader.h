@@ -6,6 +6,10 @@
 // Order: defaults, then the file, then each override in turn, then
 // Validate(). Any problem throws ConfigError naming key, value and source
 // (the file, or the override as typed). Call from main / construction only.
+//
+// A file may start from another: a top-level `base: other.yaml` (relative
+// to the file's directory) is read first, and the file's own keys then
+// change it, so a preset states only what differs from its base.
 
 #include <fstream>
 #include <sstream>
@@ -24,6 +28,18 @@ YAML::Node ParseOverride(const std::string& assignment);
 // Parses a file into YAML; throws ConfigError for a missing file or bad YAML.
 YAML::Node LoadYamlFile(const std::string& path);
 
+// The chain of files `path` is built on, most basic first, ending with
+// `path` itself, each with its `base` key removed. Throws ConfigError for a
+// missing or unreadable file, a `base` that is not a file name, or a cycle.
+std::vector<std::pair<std::string, YAML::Node>> LoadYamlFileWithBases(const std::string& path);
+
+// Applies the config file at `path` (and its bases) on top of `config`:
+// keys it does not mention keep their current values. No Validate().
+template <typename T>
+void ApplyConfigFile(const std::string& path, T* config) {
+  for (const auto& [file, root] : LoadYamlFileWithBases(path)) YamlReadArchive::ReadStruct(root, "", file, config);
+}
+
 template <typename T>
 void ApplyOverrides(const std::vector<std::string>& overrides, T* config) {
   for (const auto& assignment : overrides) {
@@ -31,11 +47,9 @@ void ApplyOverrides(const std::vector<std::string>& overrides, T* config) {
   }
 }
 
+// Applies `overrides` to `config`, then Validate(), whose errors name `source`.
 template <typename T>
-T LoadConfigFromYaml(const YAML::Node& root, const std::string& source,
-                     const std::vector<std::string>& overrides = {}) {
-  T config;
-  YamlReadArchive::ReadStruct(root, "", source, &config);
+T OverriddenAndValidated(T config, const std::string& source, const std::vector<std::string>& overrides) {
   ApplyOverrides(overrides, &config);
   try {
     config.Validate();
@@ -46,8 +60,18 @@ T LoadConfigFromYaml(const YAML::Node& root, const std::string& source,
 }
 
 template <typename T>
+T LoadConfigFromYaml(const YAML::Node& root, const std::string& source,
+                     const std::vector<std::string>& overrides = {}) {
+  T config;
+  YamlReadArchive::ReadStruct(root, "", source, &config);
+  return OverriddenAndValidated(std::move(config), source, overrides);
+}
+
+template <typename T>
 T LoadConfig(const std::string& path, const std::vector<std::string>& overrides = {}) {
-  return LoadConfigFromYaml<T>(LoadYamlFile(path), path, overrides);
+  T config;
+  ApplyConfigFile(path, &config);
+  return OverriddenAndValidated(std::move(config), path, overrides);
 }
 
 // Defaults plus overrides only (no file).
