@@ -5,6 +5,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(trackgym_launcher STATIC
   src/checkpoint_evaluator.cc
   src/cluster_progress.cc
+  src/experiment_report.cc
+  src/experiment_runner.cc
+  src/experiment_spec.cc
   src/learning_curves.cc
   src/policy_evaluation.cc
   src/process_supervisor.cc

@@ -100,6 +100,15 @@ add_dependencies(cluster_tests trackgym)
 trackgym_strict_warnings(cluster_tests)
 gtest_discover_tests(cluster_tests TEST_PREFIX "cluster." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# `trackgym experiment` end to end (a tiny grid of real training runs).
+add_executable(experiment_tests launcher/experiment_test.cc)
+target_compile_definitions(experiment_tests PRIVATE
+  TRACKGYM_PATH="$<TARGET_FILE:trackgym>" TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(experiment_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
+add_dependencies(experiment_tests trackgym)
+trackgym_strict_warnings(experiment_tests)
+gtest_discover_tests(experiment_tests TEST_PREFIX "experiment." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # Replay + learner and an actor in two network namespaces (root only; skips otherwise).
 find_program(IP_PROGRAM ip PATHS /usr/sbin /sbin /usr/bin /bin REQUIRED)
 add_executable(netns_tests dds/netns_test.cc)

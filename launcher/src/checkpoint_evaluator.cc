@@ -95,7 +95,7 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   if (update <= last_update_) return Status::NotFound("no new checkpoint");
   if (Status s = learner_.LoadCheckpoint(newest); !s.ok()) return s;
   learner::ActingPolicy policy(learner_.model_config(), config_.training.evaluation.seed);
-  if (Status s = policy.LoadWeights(learner::ExportWeights(learner_.online())); !s.ok()) return s;
+  if (Status s = policy.LoadWeights(learner::ExportWeights(learner_.policy())); !s.ok()) return s;
   EvaluationOptions options;
   options.episodes = config_.training.evaluation.episodes;
   options.seed = config_.training.evaluation.seed;

@@ -4,6 +4,7 @@
 //   trackgym train --resume DIR [--duration 30m]
 //   trackgym eval  --checkpoint RUN_OR_CHECKPOINT [--env complex] [--episodes 100] [--level L] [--record DIR [--frames]]
 //   trackgym play  --log DIR [--rate R] ...      (runs trackgym-play)
+//   trackgym experiment SPEC.yaml --dir DIR | --resume DIR
 //
 // train starts a replay server, a learner and N actors on this machine, keeps
 // them alive (a dead actor is restarted), shows progress on one line, and
@@ -38,10 +39,13 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
+#include "trackgym/common/run_directory_lock.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/config/trackgym_config.h"
+#include "trackgym/actor/episode_runner.h"
 #include "trackgym/launcher/checkpoint_evaluator.h"
 #include "trackgym/launcher/cluster_progress.h"
+#include "trackgym/launcher/experiment_runner.h"
 #include "trackgym/launcher/learning_curves.h"
 #include "trackgym/launcher/policy_evaluation.h"
 #include "trackgym/launcher/process_supervisor.h"
@@ -97,6 +101,16 @@ std::string TimestampedRunDir() {
   return buf;
 }
 
+// A checkpoint-N directory, or a checkpoints/ directory, or a run directory.
+std::string ResolveCheckpoint(const std::string& given) {
+  if (fs::exists(fs::path(given) / "MANIFEST")) return given;
+  for (const std::string& dir : {given + "/checkpoints", given}) {
+    const std::string newest = NewestCheckpoint(dir, "MANIFEST");
+    if (!newest.empty()) return newest;
+  }
+  throw std::runtime_error(given + ": no learner checkpoint there");
+}
+
 struct TrainOptions {
   std::string config_path = "configs/basic.yaml";
   std::vector<std::string> overrides;
@@ -104,7 +118,23 @@ struct TrainOptions {
   std::string duration = "60m";
   std::string run_dir;
   std::string resume;
+  std::optional<uint64_t> seed;
+  std::string init_from;
 };
+
+// --seed and --init-from as config overrides, before the user's own --set.
+std::vector<std::string> CommandLineOverrides(const TrainOptions& options) {
+  std::vector<std::string> overrides;
+  if (options.seed) {
+    const std::string s = std::to_string(*options.seed);
+    overrides = {"actor.seed=" + s, "learner.seed=" + s, "replay.table.seed=" + s};
+  }
+  if (!options.init_from.empty()) {
+    overrides.push_back("training.init_from=" + fs::absolute(ResolveCheckpoint(options.init_from)).string());
+  }
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  return overrides;
+}
 
 class TrainApp : public Application {
  public:
@@ -115,14 +145,23 @@ class TrainApp : public Application {
       if (!fs::exists(run_dir_ + "/config.yaml")) {
         throw std::runtime_error("--resume " + run_dir_ + ": no config.yaml there (not a run directory)");
       }
-      config_ = LoadConfig<TrackGymConfig>(run_dir_ + "/config.yaml", options.overrides);
+      config_ = LoadConfig<TrackGymConfig>(run_dir_ + "/config.yaml", CommandLineOverrides(options));
     } else {
       run_dir_ = options.run_dir.empty() ? TimestampedRunDir() : options.run_dir;
       if (fs::exists(run_dir_ + "/config.yaml")) {
         throw std::runtime_error(run_dir_ + " already holds a run; continue it with --resume " + run_dir_);
       }
-      config_ = LoadConfig<TrackGymConfig>(options.config_path, options.overrides);
+      config_ = LoadConfig<TrackGymConfig>(options.config_path, CommandLineOverrides(options));
     }
+    if (options.resume.empty() && !config_.training.init_from.empty()) {
+      // Refused here, before anything starts, rather than by the learner later.
+      learner::R2d2Learner probe(config_.model, config_.learner);
+      if (Status s = probe.LoadWeights(config_.training.init_from); !s.ok()) {
+        throw std::runtime_error("--init-from: " + s.message());
+      }
+    }
+    fs::create_directories(run_dir_);
+    if (Status s = RunDirectoryLock::Acquire(run_dir_, &lock_); !s.ok()) throw std::runtime_error(s.message());
     if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     actors_ = options.actors > 0 ? options.actors : cores;
@@ -241,7 +280,7 @@ class TrainApp : public Application {
           spdlog::warn("{} exited with code {}; restarting it", e.name, e.code);
         } else if (e.name == "learner" && e.code == 0) {
           if (tty) std::printf("\n");
-          spdlog::info("learner finished (training.max_updates reached)");
+          spdlog::info("learner finished (training.max_updates or training.max_episodes reached)");
           return 0;
         } else {
           if (tty) std::printf("\n");
@@ -318,6 +357,7 @@ class TrainApp : public Application {
   TrainOptions options_;
   TrackGymConfig config_;
   std::string run_dir_;
+  std::unique_ptr<RunDirectoryLock> lock_;  // held by the children too
   std::string config_path_;
   double duration_s_ = 0;
   int actors_ = 1;
@@ -337,6 +377,31 @@ class TrainApp : public Application {
   int wait_fraction_samples_ = 0;
 };
 
+struct ExperimentOptions {
+  std::string spec;
+  std::string dir;
+  std::string resume;
+};
+
+// trackgym experiment: the grid of an ExperimentSpec, one training at a time.
+class ExperimentApp : public Application {
+ public:
+  explicit ExperimentApp(const ExperimentOptions& o) : runner_(Prepare(o), SelfPath()) {}
+  int run() override { return runner_.Run(); }
+  void stop() override { runner_.Stop(); }
+
+ private:
+  static std::string Prepare(const ExperimentOptions& o) {
+    if (!o.resume.empty()) return o.resume;
+    if (o.spec.empty() || o.dir.empty()) throw ConfigError("", "", "give SPEC.yaml and --dir DIR, or --resume DIR");
+    ExperimentRunner::Create(LoadExperimentSpec(o.spec), o.dir);
+    return o.dir;
+  }
+  static std::string SelfPath() { return fs::read_symlink("/proc/self/exe").string(); }
+
+  ExperimentRunner runner_;
+};
+
 struct EvalOptions {
   std::string checkpoint;
   std::string config_path;  // default: the run's config.yaml
@@ -349,16 +414,6 @@ struct EvalOptions {
   std::string record;
   bool frames = false;      // with --record: also every step as a PNG
 };
-
-// A checkpoint-N directory, or a checkpoints/ directory, or a run directory.
-std::string ResolveCheckpoint(const std::string& given) {
-  if (fs::exists(fs::path(given) / "MANIFEST")) return given;
-  for (const std::string& dir : {given + "/checkpoints", given}) {
-    const std::string newest = NewestCheckpoint(dir, "MANIFEST");
-    if (!newest.empty()) return newest;
-  }
-  throw std::runtime_error("--checkpoint " + given + ": no learner checkpoint there");
-}
 
 std::string FindRunConfig(const std::string& checkpoint) {
   for (fs::path p = fs::absolute(checkpoint); !p.empty() && p != p.root_path(); p = p.parent_path()) {
@@ -384,14 +439,10 @@ class EvalApp : public Application {
   }
 
   int run() override {
-    learner::R2d2Learner trained(config_.model, config_.learner);
-    if (Status s = trained.LoadCheckpoint(checkpoint_); !s.ok()) {
+    std::unique_ptr<learner::ActingPolicy> policy;
+    int64_t updates = 0;
+    if (Status s = LoadCheckpointPolicy(config_, checkpoint_, options_.seed, &policy, &updates); !s.ok()) {
       std::fprintf(stderr, "trackgym eval: %s: %s\n", checkpoint_.c_str(), s.ToString().c_str());
-      return 1;
-    }
-    learner::ActingPolicy policy(trained.model_config(), options_.seed);
-    if (Status s = policy.LoadWeights(learner::ExportWeights(trained.online())); !s.ok()) {
-      std::fprintf(stderr, "trackgym eval: %s\n", s.ToString().c_str());
       return 1;
     }
     EvaluationOptions evaluation;
@@ -400,11 +451,11 @@ class EvalApp : public Application {
     evaluation.epsilon = options_.epsilon;
     evaluation.record_dir = options_.record;
     evaluation.record_frames = options_.frames;
-    const EvaluationResult r = EvaluatePolicy(config_.env, trained.model_config(), &policy, evaluation,
+    const EvaluationResult r = EvaluatePolicy(config_.env, actor::ActingModel(config_), policy.get(), evaluation,
                                               [this] { return !stop_.stopped(); });
     if (r.episodes == 0) return 1;
     std::printf("checkpoint %s (update %lld), %s scene, curriculum level %d, %d episodes, epsilon %.2f\n",
-                checkpoint_.c_str(), static_cast<long long>(trained.updates()), config_.env.scene.kind.c_str(),
+                checkpoint_.c_str(), static_cast<long long>(updates), config_.env.scene.kind.c_str(),
                 config_.env.curriculum.level, r.episodes, options_.epsilon);
     std::printf("| algorithm | success %% | mean interception steps | mean reward |\n");
     std::printf("|---|---|---|---|\n");
@@ -465,7 +516,22 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--run-dir", train.run_dir, "run directory (default: runs/train-<date>-<time>)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   train_cmd->add_option("--resume", train.resume, "continue the run in this directory from its checkpoints");
+  train_cmd->add_option("--init-from", train.init_from,
+                        "start from the network weights of this checkpoint, or of the newest one in this run "
+                        "directory or best/ (transfer: optimizer, replay and counters start afresh)")
+      ->excludes("--resume");
+  train_cmd->add_option("--seed", train.seed,
+                        "seed of the whole run (network initialisation, the actors' episodes and exploration, "
+                        "replay sampling): actor.seed, learner.seed and replay.table.seed");
   cli.add_subcommand("play", "re-publish a logged experience stream (trackgym-play; see trackgym play --help)");
+  ExperimentOptions experiment;
+  CLI::App* experiment_cmd =
+      cli.add_subcommand("experiment", "run a grid of methods x seeds x stages and tabulate it (Table I, Figs. 6-7)");
+  experiment_cmd->add_option("spec", experiment.spec, "experiment spec YAML (e.g. experiments/table1.yaml)");
+  experiment_cmd->add_option("--dir", experiment.dir, "where the runs, table.md, table.csv and figures go");
+  experiment_cmd->add_option("--resume", experiment.resume, "continue the experiment in this directory")
+      ->excludes("spec")
+      ->excludes("--dir");
   EvalOptions eval;
   CLI::App* eval_cmd = cli.add_subcommand("eval", "evaluate a checkpoint: success %, interception steps, reward");
   eval_cmd->add_option("--checkpoint", eval.checkpoint, "run directory, checkpoints/ or checkpoint-N")->required();
@@ -485,6 +551,11 @@ int main(int argc, char** argv) {
     if (train_cmd->parsed()) {
       trackgym::InitLogging({}, "trackgym-train");
       TrainApp app(train);
+      return trackgym::RunUntilShutdownSignal(app);
+    }
+    if (experiment_cmd->parsed()) {
+      trackgym::InitLogging({}, "trackgym-experiment");
+      ExperimentApp app(experiment);
       return trackgym::RunUntilShutdownSignal(app);
     }
     trackgym::InitLogging({}, "trackgym-eval");

@@ -15,4 +15,5 @@ inline constexpr int kReplayKill = 167;
 inline constexpr int kPlay = 168;
 inline constexpr int kCluster = 170;
 inline constexpr int kNetns = 171;
+inline constexpr int kExperiment = 172;
 }  // namespace trackgym::testing::domains

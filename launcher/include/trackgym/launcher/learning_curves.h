@@ -24,6 +24,18 @@ Status ReadEpisodes(const std::string& csv_path, std::vector<EpisodeRow>* rows, 
 // Moving average over the last `window` values (fewer at the start).
 std::vector<double> MovingAverage(const std::vector<double>& values, int window);
 
+// One line of a chart: its values' moving average, optionally the values
+// themselves (drawn as light points) and a label for the legend.
+struct Curve {
+  std::string label;
+  std::vector<double> raw;
+  std::vector<double> average;
+};
+
+// Episode rewards against episodes, one colour per curve, into a PNG at `path`
+// (written atomically). kInvalidArgument for no curves.
+Status PlotRewardCurves(const std::vector<Curve>& curves, const std::string& title, const std::string& path);
+
 // Writes `reward.png` and `success.png` into `dir`. kInvalidArgument for no rows.
 Status PlotLearningCurves(const std::vector<EpisodeRow>& rows, const std::string& dir, int window = 100);
 

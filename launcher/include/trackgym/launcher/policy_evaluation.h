@@ -11,9 +11,12 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
+#include "trackgym/common/status.h"
 #include "trackgym/common/wire_enums.h"
+#include "trackgym/config/trackgym_config.h"
 #include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/sim/env_config.h"
@@ -43,6 +46,13 @@ struct EvaluationResult {
   double mean_interception_steps() const;
   double mean_return() const { return episodes ? total_return / episodes : 0.0; }
 };
+
+// The greedy policy of the learner checkpoint at `checkpoint` for `config`'s
+// network: its averaged weights when config.learner.policy_averaging > 0,
+// else its online ones. `updates` (optional): the checkpoint's update count.
+// Errors of R2d2Learner::LoadCheckpoint.
+Status LoadCheckpointPolicy(const TrackGymConfig& config, const std::string& checkpoint, uint64_t seed,
+                            std::unique_ptr<learner::ActingPolicy>* policy, int64_t* updates = nullptr);
 
 // Plays up to options.episodes episodes with `policy`; stops early (between
 // steps; the unfinished episode is not counted) once keep_going() is false.

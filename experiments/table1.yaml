@@ -1,0 +1,54 @@
+# The paper's Table I (Darwish & Nakhmani 2023), as TrackGym runs it:
+#   trackgym experiment experiments/table1.yaml --dir runs/table1
+#   trackgym experiment --resume runs/table1          # after an interruption
+# Every method is trained on the basic scene, then transferred to the complex
+# scene (its final basic weights start the complex run) and evaluated at 3500,
+# 4000 and 4500 complex episodes, like the paper's rows. Methods run in this
+# order, each with both seeds before the next, so an experiment cut short has
+# whole rows; the order is the one docs/table1.md asks for.
+#
+# What every row shares (configs/basic.yaml): R2D2 sequence learning — 12-step
+# sequences overlapping by half, the stored LSTM state and a 4-step burn-in
+# (none for DQN_CNN, which has no LSTM), 3-step targets, value rescaling,
+# prioritized replay (eq. 8–9), Ape-X actors with εz-greedy exploration, the
+# same network sizes, learning rate schedule and replay. What differs is
+# only what the paper varies: the algorithm (double Q, dueling head, or the
+# depth-only CNN without LSTM) and the reward (cascade or not).
+#
+# "Ours" rows use the cascade reward as TrackGym ships it: shaping at 0.1,
+# capped at 0, plus 1 point per metre of approach (configs/basic.yaml says
+# why). The no-cascade rows keep that scale and the approach term but replace
+# the cascade by the reference code's −1 − 0.1·d. Paper_Reward is
+# Dueling_Double_Ours with the reward exactly as printed (eqs. 1–3 at full
+# scale, no cap, no approach term).
+seeds: [1, 2]
+actors: 2
+smoothing: 100
+stages:
+  - name: basic
+    config: ../configs/basic.yaml
+    max_episodes: 5000
+  - name: complex
+    config: ../configs/complex.yaml
+    init_from: basic
+    max_episodes: 4500
+    marks: [3500, 4000, 4500]
+evaluation:
+  episodes: 100
+  seed: 1000000
+methods:
+  - name: Dueling_Double_Ours
+    set: [learner.algorithm=double_dueling, env.reward.kind=cascade]
+  - name: DQN_CNN
+    set: [learner.algorithm=dqn_cnn, env.reward.kind=no_cascade]
+  - name: Double_Dueling
+    set: [learner.algorithm=double_dueling, env.reward.kind=no_cascade]
+  - name: Paper_Reward
+    set: [learner.algorithm=double_dueling, env.reward.kind=cascade, env.reward.shaping_scale=1,
+          env.reward.clip_shaping_at_zero=false, env.reward.progress_reward=0]
+  - name: Dueling_Ours
+    set: [learner.algorithm=dueling, env.reward.kind=cascade]
+  - name: Double_Ours
+    set: [learner.algorithm=double, env.reward.kind=cascade]
+  - name: Double
+    set: [learner.algorithm=double, env.reward.kind=no_cascade]

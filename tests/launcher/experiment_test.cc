@@ -1,0 +1,176 @@
+// `trackgym experiment` end to end on a tiny grid (2 methods × 2 stages × 1
+// seed, a 36×48 camera, a narrow network, a few dozen episodes per stage):
+// every run is a real `trackgym train` over Fast DDS. The table has every row
+// and mark, both figures exist, the second stage starts from the first
+// stage's weights (compared byte for byte), and a runner killed with SIGKILL
+// in the middle resumes without redoing the finished run. Also `trackgym
+// train --init-from` with a network that does not fit.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "child_process.h"
+#include "log_guard.h"
+#include "test_domains.h"
+#include "text_file.h"
+#include "trackgym/common/config_loader.h"
+#include "trackgym/common/poll_until.h"
+#include "trackgym/config/trackgym_config.h"
+#include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/learner/weights_blob.h"
+
+namespace trackgym::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::unique_ptr<ChildProcess> Launch(const std::string& args, const std::string& log) {
+  return std::make_unique<ChildProcess>(std::vector<std::string>{
+      "/bin/sh", "-c", std::string("exec ") + TRACKGYM_PATH + " " + args + " > " + log + " 2>&1"});
+}
+
+void WriteFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// The online weights of the learner checkpoint at `path`.
+std::vector<uint8_t> OnlineWeights(const std::string& run_dir, const std::string& checkpoint) {
+  const auto config = LoadConfig<TrackGymConfig>(run_dir + "/config.yaml");
+  learner::R2d2Learner learner(config.model, config.learner);
+  const Status s = learner.LoadCheckpoint(checkpoint);
+  EXPECT_TRUE(s.ok()) << s.ToString();
+  return learner::ExportWeights(learner.online()).bytes;
+}
+
+class ExperimentTest : public TrackGymTest {
+ protected:
+  void SetUp() override {
+    TrackGymTest::SetUp();
+    const std::string tiny = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+    // Episodes of at most 15 steps, so that a stage of 24 episodes takes seconds.
+    WriteFile(dir_.path() + "/basic.yaml", "base: " + tiny + "\nenv:\n  max_steps: 15\ntransport:\n  domain_id: " +
+                                               std::to_string(domains::kExperiment) + "\n");
+    WriteFile(dir_.path() + "/complex.yaml",
+              "base: basic.yaml\nenv:\n  scene:\n    kind: complex\n    num_obstacles: 6\n    region_half_size: 15\n"
+              "  target:\n    behavior: random_waypoints\n    speed: 0.5\n");
+    spec_ = dir_.path() + "/spec.yaml";
+    WriteFile(spec_,
+              "seeds: [3]\nactors: 1\nsmoothing: 5\n"
+              "stages:\n"
+              "  - {name: basic, config: basic.yaml, max_episodes: 24, marks: [12], duration: 4m}\n"
+              "  - {name: complex, config: complex.yaml, init_from: basic, max_episodes: 24, marks: [12], "
+              "duration: 4m}\n"
+              "evaluation: {episodes: 2, seed: 1000000}\n"
+              "methods:\n"
+              "  - {name: DD, set: [learner.algorithm=double_dueling]}\n"
+              "  - {name: CNN, set: [learner.algorithm=dqn_cnn, env.reward.kind=no_cascade]}\n");
+  }
+
+  std::string Run(const std::string& method, const std::string& stage) const {
+    return out_ + "/runs/" + method + "/seed-3/" + stage;
+  }
+
+  TempDir dir_;
+  std::string spec_;
+  std::string out_ = dir_.path() + "/experiment";
+};
+
+TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
+  auto first = Launch("experiment " + spec_ + " --dir " + out_, dir_.path() + "/first.out");
+  // Kill the runner once the first run is done and the second has started.
+  ASSERT_TRUE(PollUntil([&] { return fs::exists(Run("DD", "complex") + "/config.yaml"); }, 240s))
+      << ReadTextFile(dir_.path() + "/first.out");
+  ASSERT_TRUE(fs::exists(Run("DD", "basic") + "/DONE"));
+  const auto done_time = fs::last_write_time(Run("DD", "basic") + "/DONE");
+  const std::string basic_episodes = ReadTextFile(Run("DD", "basic") + "/episodes.csv");
+  first->Signal(SIGKILL);
+  ASSERT_TRUE(first->Wait(10s).has_value());
+
+  auto resumed = Launch("experiment --resume " + out_, dir_.path() + "/resumed.out");
+  const auto code = resumed->Wait(480s);
+  const std::string out = ReadTextFile(dir_.path() + "/resumed.out");
+  ASSERT_TRUE(code.has_value()) << out;
+  ASSERT_EQ(*code, 0) << out;
+
+  // The finished run was not redone.
+  EXPECT_EQ(fs::last_write_time(Run("DD", "basic") + "/DONE"), done_time);
+  EXPECT_EQ(ReadTextFile(Run("DD", "basic") + "/episodes.csv"), basic_episodes);
+  EXPECT_EQ(out.find("run 1 of 4"), std::string::npos) << out;
+  EXPECT_NE(out.find("run 2 of 4"), std::string::npos) << out;
+  for (const char* method : {"DD", "CNN"}) {
+    for (const char* stage : {"basic", "complex"}) EXPECT_TRUE(fs::exists(Run(method, stage) + "/DONE")) << method << stage;
+  }
+
+  // Every row and mark, in both stages.
+  const std::string table = ReadTextFile(out_ + "/table.md");
+  for (const char* stage : {"## Stage basic", "## Stage complex"}) EXPECT_NE(table.find(stage), std::string::npos) << table;
+  for (const char* row : {"| 12 | DD | ", "| 24 | DD | ", "| 12 | CNN | ", "| 24 | CNN | "}) {
+    size_t count = 0;
+    for (size_t at = table.find(row); at != std::string::npos; at = table.find(row, at + 1)) ++count;
+    EXPECT_EQ(count, 2u) << row << "\n" << table;
+  }
+  const std::string csv = ReadTextFile(out_ + "/table.csv");
+  EXPECT_NE(csv.find("complex,24,CNN,1,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out_ + "/figure6.png"));
+  EXPECT_TRUE(fs::exists(out_ + "/figure7.png"));
+
+  // Each complex run started from its method's final basic weights, with fresh counters.
+  for (const char* method : {"DD", "CNN"}) {
+    const std::string basic_final = Run(method, "basic") + "/marks/episodes-24";
+    const std::string transferred = Run(method, "complex") + "/checkpoints/checkpoint-0";
+    ASSERT_TRUE(fs::exists(transferred + "/MANIFEST")) << method;
+    EXPECT_EQ(OnlineWeights(Run(method, "complex"), transferred), OnlineWeights(Run(method, "basic"), basic_final))
+        << method;
+    const auto config = LoadConfig<TrackGymConfig>(Run(method, "complex") + "/config.yaml");
+    EXPECT_EQ(config.training.init_from, fs::absolute(basic_final).lexically_normal().string());
+  }
+}
+
+TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
+  const auto error = [&](const std::string& text) {
+    WriteFile(spec_, text);
+    auto run = Launch("experiment " + spec_ + " --dir " + out_, dir_.path() + "/bad.out");
+    const auto code = run->Wait(60s);
+    EXPECT_TRUE(code.has_value());
+    EXPECT_EQ(code.value_or(-1), 2);
+    return ReadTextFile(dir_.path() + "/bad.out");
+  };
+  const std::string stage = "stages:\n  - {name: basic, config: basic.yaml, max_episodes: 10}\n";
+  std::string out = error("methods:\n  - {name: A, sett: []}\n" + stage);
+  EXPECT_NE(out.find("methods[0].sett"), std::string::npos) << out;
+  EXPECT_NE(out.find(spec_), std::string::npos) << out;
+  out = error("methods:\n  - {name: A}\n" + stage +
+              "  - {name: complex, config: complex.yaml, init_from: basci, max_episodes: 10}\n");
+  EXPECT_NE(out.find("stages[1].init_from"), std::string::npos) << out;
+  EXPECT_NE(out.find("names no earlier stage"), std::string::npos) << out;
+  out = error("methods:\n  - {name: A}\nstages:\n  - {name: basic, config: basic.yaml, max_episodes: 10, marks: [5, 20]}\n");
+  EXPECT_NE(out.find("stages[0].marks"), std::string::npos) << out;
+  EXPECT_NE(out.find("above max_episodes"), std::string::npos) << out;
+  out = error("methods:\n  - {name: A, set: [learner.gama=0.9]}\n" + stage);
+  EXPECT_NE(out.find("learner.gama"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(out_ + "/spec.yaml")) << "nothing started";
+}
+
+TEST_F(ExperimentTest, InitFromANetworkThatDoesNotFitIsRefusedNamingBothShapes) {
+  // A checkpoint of the tiny network, written the way a learner writes them.
+  const auto tiny = LoadConfig<TrackGymConfig>(dir_.path() + "/basic.yaml");
+  learner::R2d2Learner source(tiny.model, tiny.learner);
+  const std::string checkpoint = dir_.path() + "/source/checkpoint-0";
+  fs::create_directories(dir_.path() + "/source");
+  ASSERT_TRUE(source.SaveCheckpoint(checkpoint).ok());
+
+  auto train = Launch("train --config " + dir_.path() + "/basic.yaml --set model.fc_size=64 --init-from " + checkpoint +
+                          " --run-dir " + dir_.path() + "/run --duration 30s",
+                      dir_.path() + "/train.out");
+  const auto code = train->Wait(60s);
+  const std::string out = ReadTextFile(dir_.path() + "/train.out");
+  ASSERT_TRUE(code.has_value());
+  EXPECT_NE(*code, 0) << out;
+  EXPECT_NE(out.find("fc 32"), std::string::npos) << out;
+  EXPECT_NE(out.find("fc 64"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir_.path() + "/run/logs/learner.log")) << "refused before anything started";
+}
+
+}  // namespace
+}  // namespace trackgym::testing
