@@ -14,6 +14,8 @@ trackgym_strict_warnings(trackgym_test_support)
 add_executable(common_tests
   common/bounded_queue_test.cc
   common/config_test.cc
+  common/deadline_test.cc
+  common/durable_file_test.cc
   common/frame_codec_test.cc
   common/message_validation_test.cc)
 target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_config GTest::gtest_main)
@@ -98,7 +100,10 @@ target_compile_definitions(cluster_tests PRIVATE
 target_link_libraries(cluster_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
 add_dependencies(cluster_tests trackgym)
 trackgym_strict_warnings(cluster_tests)
-gtest_discover_tests(cluster_tests TEST_PREFIX "cluster." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The cluster and experiment tests SIGKILL processes that use shared memory
+# and then assert nothing is left in /dev/shm: never run them side by side.
+gtest_discover_tests(cluster_tests TEST_PREFIX "cluster." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 RESOURCE_LOCK dev_shm)
 
 # `trackgym experiment` end to end (a tiny grid of real training runs).
 add_executable(experiment_tests launcher/experiment_test.cc)
@@ -107,7 +112,8 @@ target_compile_definitions(experiment_tests PRIVATE
 target_link_libraries(experiment_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
 add_dependencies(experiment_tests trackgym)
 trackgym_strict_warnings(experiment_tests)
-gtest_discover_tests(experiment_tests TEST_PREFIX "experiment." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(experiment_tests TEST_PREFIX "experiment." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 RESOURCE_LOCK dev_shm)
 
 # Replay + learner and an actor in two network namespaces (root only; skips otherwise).
 find_program(IP_PROGRAM ip PATHS /usr/sbin /sbin /usr/bin /bin REQUIRED)

@@ -3,7 +3,6 @@
 #include <pthread.h>
 #include <signal.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -41,8 +40,9 @@ int RunUntilShutdownSignal(Application& app) {
       const int sig = sigtimedwait(&set, nullptr, &poll);
       if (sig < 0) continue;  // EAGAIN (poll timeout) or EINTR
       if (stopping) {
-        spdlog::warn("second signal {} while stopping: exiting now", sig);
-        _exit(128 + sig);
+        spdlog::info("signal {} again while stopping", sig);
+        app.hurry();
+        continue;
       }
       stopping = true;
       spdlog::info("signal {} received: stopping", sig);

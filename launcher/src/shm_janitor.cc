@@ -46,11 +46,18 @@ std::set<std::string> ShmInUse(const std::string& shm_dir) {
 
 }  // namespace
 
-int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir) {
+std::set<std::string> OrphanedShmFiles(const std::set<std::string>& before, const std::string& shm_dir) {
   const std::set<std::string> used = ShmInUse(shm_dir);
-  int removed = 0;
+  std::set<std::string> orphaned;
   for (const std::string& name : FastDdsShmFiles(shm_dir)) {
-    if (before.count(name) != 0 || used.count(name) != 0) continue;
+    if (before.count(name) == 0 && used.count(name) == 0) orphaned.insert(name);
+  }
+  return orphaned;
+}
+
+int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir) {
+  int removed = 0;
+  for (const std::string& name : OrphanedShmFiles(before, shm_dir)) {
     std::error_code ec;
     if (fs::remove(fs::path(shm_dir) / name, ec)) ++removed;
   }

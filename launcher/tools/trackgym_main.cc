@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -37,6 +38,7 @@
 #include "trackgym/common/application.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/run_directory_lock.h"
@@ -86,12 +88,7 @@ double ParseDuration(const std::string& text) {
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
-  {
-    std::ofstream out(path + ".tmp");
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + path);
-  }
-  fs::rename(path + ".tmp", path);
+  if (Status s = ReplaceFileAtomically(path, text); !s.ok()) throw std::runtime_error(s.message());
 }
 
 std::string TimestampedRunDir() {
@@ -146,6 +143,10 @@ class TrainApp : public Application {
         throw std::runtime_error("--resume " + run_dir_ + ": no config.yaml there (not a run directory)");
       }
       config_ = LoadConfig<TrackGymConfig>(run_dir_ + "/config.yaml", CommandLineOverrides(options));
+      if (NewestCheckpoint(run_dir_ + "/checkpoints", "MANIFEST").empty()) {
+        std::printf("--resume %s: no complete learner checkpoint there; the learner starts from update 0\n",
+                    run_dir_.c_str());
+      }
     } else {
       run_dir_ = options.run_dir.empty() ? TimestampedRunDir() : options.run_dir;
       if (fs::exists(run_dir_ + "/config.yaml")) {
@@ -219,6 +220,12 @@ class TrainApp : public Application {
   ~TrainApp() override { StopEvaluationThread(); }
 
   void stop() override { stop_.Stop(); }
+  void hurry() override {
+    if (hurry_.exchange(true)) return;
+    std::printf("\nstopping sooner: actors within 5 s, the learner within 60 s and the replay server within 120 s; "
+                "both still write their final checkpoints\n");
+    std::fflush(stdout);
+  }
 
  private:
   double Now() const { return Seconds(Clock::now() - start_); }
@@ -311,12 +318,17 @@ class TrainApp : public Application {
     return 0;
   }
 
+  // Actors, then the learner (final checkpoint), then the replay server
+  // (final checkpoint); a second Ctrl-C shortens the waits still to come.
   void Shutdown() {
+    const auto wait = [this](std::chrono::seconds normal, std::chrono::seconds hurried) {
+      return hurry_ ? hurried : normal;
+    };
     std::vector<std::string> actors;
     for (int i = 0; i < actors_; ++i) actors.push_back("actor-" + std::to_string(i));
-    supervisor_.Stop(actors, 15s);
-    supervisor_.Stop({"learner"}, 120s);
-    supervisor_.Stop({"replay"}, 300s);
+    supervisor_.Stop(actors, wait(15s, 5s));
+    supervisor_.Stop({"learner"}, wait(120s, 60s));
+    supervisor_.Stop({"replay"}, wait(300s, 120s));
     fs::remove(run_dir_ + "/processes");
   }
 
@@ -358,6 +370,7 @@ class TrainApp : public Application {
   TrackGymConfig config_;
   std::string run_dir_;
   std::unique_ptr<RunDirectoryLock> lock_;  // held by the children too
+  std::atomic<bool> hurry_{false};
   std::string config_path_;
   double duration_s_ = 0;
   int actors_ = 1;
@@ -545,7 +558,12 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--seed", eval.seed, "seed of the first episode (then +1)")->capture_default_str();
   auto* record = eval_cmd->add_option("--record", eval.record, "write one video per episode into this directory");
   eval_cmd->add_flag("--frames", eval.frames, "with --record: also write every step as a PNG")->needs(record);
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help exits 0; a bad flag is bad input, exit 2 like a bad config.
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
   return trackgym::RunMain("trackgym", [&] {
     torch::set_num_threads(1);
     if (train_cmd->parsed()) {

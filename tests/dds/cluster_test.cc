@@ -42,13 +42,11 @@ std::map<std::string, pid_t> ReadProcesses(const std::string& path) {
 
 bool Alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 
-// Fast DDS shared-memory files now that were not there in `before`.
+// Fast DDS shared-memory files left behind since `before` (tests running
+// beside this one may hold files of their own, but those are in use).
 std::vector<std::string> NewShmFiles(const std::set<std::string>& before) {
-  std::vector<std::string> added;
-  for (const auto& name : launcher::FastDdsShmFiles()) {
-    if (before.count(name) == 0) added.push_back(name);
-  }
-  return added;
+  const auto orphaned = launcher::OrphanedShmFiles(before);
+  return {orphaned.begin(), orphaned.end()};
 }
 
 // The launcher with its output in `log`; `exec` keeps its pid.

@@ -57,6 +57,33 @@ std::vector<std::string> ReplayArgs(const std::string& dir, bool restore,
   return args;
 }
 
+// A replay server on its own domain, checkpointing into `dir`, fed `count`
+// sequences by one dds_peer actor, and a reader of its status heartbeats.
+struct FedReplayServer {
+  FedReplayServer(const std::string& dir, int domain, const std::string& checkpoint_period, const char* seed,
+                  int count)
+      : replay(WithDomain(ReplayArgs(dir, false, checkpoint_period), domain)),
+        actor({DDS_PEER_PATH, "publish", "--domain", std::to_string(domain), "--kind", "sequence", "--seed", seed,
+               "--count", std::to_string(count)}),
+        participant(std::make_shared<DdsParticipant>(Transport(domain), "observer")),
+        status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate) {}
+
+  static std::vector<std::string> WithDomain(std::vector<std::string> args, int domain) {
+    args[2] = "transport.domain_id=" + std::to_string(domain);
+    return args;
+  }
+  static TransportConfig Transport(int domain) {
+    TransportConfig transport;
+    transport.domain_id = domain;
+    return transport;
+  }
+
+  ChildProcess replay;
+  ChildProcess actor;
+  std::shared_ptr<DdsParticipant> participant;
+  TopicReader<msg::ProcessStatus> status;
+};
+
 class ReplayServiceTest : public TrackGymTest {};
 
 TEST_F(ReplayServiceTest, ActorsFeedItLearnerSamplesItAndItCheckpointsOnSigterm) {
@@ -141,15 +168,10 @@ TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
   ExpectLogContaining("[RTPS_TRANSPORT_SHM]");
   TempDir dir;
   const int domain = domains::kReplayKill;
-  auto args = ReplayArgs(dir.path(), false, "0.3");
-  args[2] = "transport.domain_id=" + std::to_string(domain);
-  ChildProcess replay(args);
-  ChildProcess actor({DDS_PEER_PATH, "publish", "--domain", std::to_string(domain), "--kind", "sequence",
-                      "--seed", "1", "--count", "20"});
-  TransportConfig transport;
-  transport.domain_id = domain;
-  auto participant = std::make_shared<DdsParticipant>(transport, "observer");
-  TopicReader<msg::ProcessStatus> status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate);
+  FedReplayServer server(dir.path(), domain, "0.3", "1", 20);
+  ChildProcess& replay = server.replay;
+  ChildProcess& actor = server.actor;
+  auto& status = server.status;
   msg::ProcessStatus last;
   ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "inserts") == 20; }, 60s, &last));
   const double checkpoints_then = Counter(last, "checkpoints");
@@ -158,18 +180,38 @@ TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
                           30s, &last));
   replay.Signal(SIGKILL);
   ASSERT_EQ(replay.Wait(10s), 128 + SIGKILL);
+  // The killed process could not remove its shared memory: clean its
+  // segments at once (tests beside this one check /dev/shm), and the port
+  // files of this test's own domain (7400 + 250·d) once the actor is done.
+  EXPECT_EQ(std::system("fastdds shm clean > /dev/null 2>&1"), 0);
   EXPECT_EQ(actor.Wait(30s), 0);
   replay::Table restored(replay::TableConfig{});
   ASSERT_TRUE(restored.Restore(replay::LatestCheckpoint(dir.path())).ok());
   EXPECT_EQ(restored.stats().items, 20u);
-  // The killed process could not remove its shared memory: clean its
-  // segments, and the port files of this test's own domain (7400 + 250·d).
-  EXPECT_EQ(std::system("fastdds shm clean > /dev/null 2>&1"), 0);
   for (int port = 7400 + 250 * domain; port < 7400 + 250 * (domain + 1); ++port) {
     std::error_code ec;
     std::filesystem::remove("/dev/shm/fastrtps_port" + std::to_string(port), ec);
     std::filesystem::remove("/dev/shm/sem.fastrtps_port" + std::to_string(port) + "_mutex", ec);
   }
+}
+
+// A launcher that dies makes PR_SET_PDEATHSIG send its children one SIGTERM
+// per launcher thread, within a millisecond; a user may press Ctrl-C twice.
+// Either way the stop is one orderly stop with its final checkpoint.
+TEST_F(ReplayServiceTest, ABurstOfSignalsIsOneOrderlyStopWithAFinalCheckpoint) {
+  TempDir dir;
+  FedReplayServer server(dir.path(), domains::kSignalBurst, "600", "4", 12);
+  ChildProcess& replay = server.replay;
+  ChildProcess& actor = server.actor;
+  auto& status = server.status;
+  msg::ProcessStatus last;
+  ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "inserts") == 12; }, 60s, &last));
+  EXPECT_EQ(actor.Wait(30s), 0);
+  for (int i = 0; i < 5; ++i) replay.Signal(i % 2 ? SIGINT : SIGTERM);
+  ASSERT_EQ(replay.Wait(60s), 0) << "not an exit at the second signal";
+  replay::Table restored(replay::TableConfig{});
+  ASSERT_TRUE(restored.Restore(replay::LatestCheckpoint(dir.path())).ok());
+  EXPECT_EQ(restored.stats().items, 12u) << "the final checkpoint holds everything inserted";
 }
 
 TEST_F(ReplayServiceTest, PlayRepublishesALoggedStreamBitExact) {

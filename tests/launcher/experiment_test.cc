@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "child_process.h"
 #include "log_guard.h"
@@ -18,6 +19,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/poll_until.h"
 #include "trackgym/config/trackgym_config.h"
+#include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/learner/weights_blob.h"
 
@@ -77,6 +79,7 @@ class ExperimentTest : public TrackGymTest {
 };
 
 TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
+  const auto shm_before = launcher::FastDdsShmFiles();
   auto first = Launch("experiment " + spec_ + " --dir " + out_, dir_.path() + "/first.out");
   // Kill the runner once the first run is done and the second has started.
   ASSERT_TRUE(PollUntil([&] { return fs::exists(Run("DD", "complex") + "/config.yaml"); }, 240s))
@@ -92,6 +95,8 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
   const std::string out = ReadTextFile(dir_.path() + "/resumed.out");
   ASSERT_TRUE(code.has_value()) << out;
   ASSERT_EQ(*code, 0) << out;
+  // The killed runner's training processes stopped in order: nothing left in /dev/shm.
+  EXPECT_EQ(launcher::OrphanedShmFiles(shm_before), std::set<std::string>{});
 
   // The finished run was not redone.
   EXPECT_EQ(fs::last_write_time(Run("DD", "basic") + "/DONE"), done_time);

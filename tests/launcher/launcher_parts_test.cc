@@ -122,6 +122,8 @@ TEST(ShmJanitorTest, RemovesOnlyNewFilesThatNoProcessHoldsOpen) {
   touch("fastrtps_in_use");
   const int held = ::open((dir.path() + "/fastrtps_in_use").c_str(), O_RDONLY);
   ASSERT_GE(held, 0);
+  EXPECT_EQ(OrphanedShmFiles(before, dir.path()),
+            (std::set<std::string>{"fastrtps_orphan", "fastrtps_port7413", "sem.fastrtps_port7413_mutex"}));
   EXPECT_EQ(RemoveOrphanedShm(before, dir.path()), 3);
   ::close(held);
   EXPECT_EQ(FastDdsShmFiles(dir.path()), (std::set<std::string>{"fastrtps_old", "fastrtps_in_use"}));

@@ -16,4 +16,5 @@ inline constexpr int kPlay = 168;
 inline constexpr int kCluster = 170;
 inline constexpr int kNetns = 171;
 inline constexpr int kExperiment = 172;
+inline constexpr int kSignalBurst = 173;
 }  // namespace trackgym::testing::domains

@@ -9,8 +9,10 @@
 //   }
 //
 // run() returns after stop(); the app then deletes its DDS entities and
-// joins its threads in its destructor. A second signal while stopping exits
-// at once with 128 + signal.
+// joins its threads in its destructor. Every later signal calls hurry():
+// a stop is always orderly, however many signals arrive (a child whose
+// launcher died gets SIGTERM once per launcher thread within a millisecond,
+// PR_SET_PDEATHSIG being per thread; a user presses Ctrl-C twice).
 
 #include <atomic>
 #include <chrono>
@@ -27,6 +29,9 @@ class Application {
   virtual int run() = 0;
   // Asks run() to return soon. Thread-safe, non-blocking, idempotent.
   virtual void stop() = 0;
+  // A further stop request: stop sooner where the app can, still orderly.
+  // Thread-safe, non-blocking. Default: the first request stands.
+  virtual void hurry() {}
 };
 
 void BlockShutdownSignals();

@@ -13,8 +13,12 @@ namespace trackgym::launcher {
 // Names of the Fast DDS files in `shm_dir` now.
 std::set<std::string> FastDdsShmFiles(const std::string& shm_dir = "/dev/shm");
 
-// Removes files of `shm_dir` not in `before` and in use by no process;
-// returns how many it removed.
+// Files of `shm_dir` not in `before` that no live process has open or
+// mapped: what killed processes left behind (a running process's files are
+// in use, so another program's live participants are never listed).
+std::set<std::string> OrphanedShmFiles(const std::set<std::string>& before, const std::string& shm_dir = "/dev/shm");
+
+// Removes OrphanedShmFiles(before, shm_dir); returns how many it removed.
 int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir = "/dev/shm");
 
 }  // namespace trackgym::launcher
