@@ -6,6 +6,7 @@ add_library(trackgym_common STATIC
   src/config_error.cc
   src/config_loader.cc
   src/dds_participant.cc
+  src/durable_file.cc
   src/frame_codec.cc
   src/host_port.cc
   src/logging_config.cc

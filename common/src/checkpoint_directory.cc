@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <spdlog/spdlog.h>
+
 namespace trackgym {
 
 namespace fs = std::filesystem;
@@ -29,6 +31,19 @@ std::vector<std::pair<uint64_t, std::string>> CompleteCheckpoints(const std::str
 std::string NewestCheckpoint(const std::string& dir, const std::string& marker) {
   const auto found = CompleteCheckpoints(dir, marker);
   return found.empty() ? "" : found.back().second;
+}
+
+std::string LoadNewestCheckpoint(const std::string& dir, const std::string& marker,
+                                 const std::function<Status(const std::string&)>& load, Status* last_error) {
+  const auto found = CompleteCheckpoints(dir, marker);
+  for (auto it = found.rbegin(); it != found.rend(); ++it) {
+    Status s = load(it->second);
+    if (s.ok()) return it->second;
+    spdlog::warn("skipping checkpoint {}: {}{}", it->second, s.ToString(),
+                 std::next(it) == found.rend() ? "" : "; trying the one before it");
+    if (last_error != nullptr) *last_error = std::move(s);
+  }
+  return "";
 }
 
 void PruneCheckpoints(const std::string& dir, const std::string& marker, size_t keep) {

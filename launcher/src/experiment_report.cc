@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "trackgym/common/durable_file.h"
 #include "trackgym/launcher/learning_curves.h"
 
 namespace trackgym::launcher {
@@ -19,20 +20,6 @@ namespace fs = std::filesystem;
 constexpr char kHeader[] =
     "episodes,update,eval_episodes,successes,success_rate,mean_interception_steps,mean_return,"
     "collision,geofence,return_cutoff,time_limit";
-
-Status WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) return Status::Internal("cannot write " + tmp);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) return Status::Internal("cannot rename " + tmp + ": " + ec.message());
-  return Status::Ok();
-}
 
 // Mean, min and max of some values (none: nullopt).
 struct Spread {
@@ -118,7 +105,7 @@ Status WriteMarkEvaluations(const std::string& path, const std::vector<MarkEvalu
                   r.ended(Termination::kTimeLimit));
     out << row;
   }
-  return WriteAtomically(path, out.str());
+  return ReplaceFileAtomically(path, out.str());
 }
 
 Status ReadMarkEvaluations(const std::string& path, std::vector<MarkEvaluation>* marks) {
@@ -186,8 +173,8 @@ Status WriteExperimentTable(const ExperimentSpec& spec, const std::string& dir) 
       }
     }
   }
-  if (Status s = WriteAtomically(dir + "/table.md", md.str()); !s.ok()) return s;
-  return WriteAtomically(dir + "/table.csv", csv.str());
+  if (Status s = ReplaceFileAtomically(dir + "/table.md", md.str()); !s.ok()) return s;
+  return ReplaceFileAtomically(dir + "/table.csv", csv.str());
 }
 
 Status WriteExperimentFigures(const ExperimentSpec& spec, const std::string& dir) {

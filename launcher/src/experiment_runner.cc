@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/common/run_directory_lock.h"
 #include "trackgym/launcher/experiment_report.h"
 #include "trackgym/actor/episode_runner.h"
@@ -59,14 +60,12 @@ void ExperimentRunner::Create(const ExperimentSpec& spec, const std::string& dir
     throw std::runtime_error(dir + " already holds an experiment; continue it with --resume " + dir);
   }
   fs::create_directories(dir);
-  const std::string path = dir + "/" + kSpecFile;
-  {
-    std::ofstream out(path + ".tmp", std::ios::trunc);
-    out << "# The experiment as `trackgym experiment` loaded it; --resume reads this file.\n" << ConfigToYaml(spec);
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path);
+  if (Status s = ReplaceFileAtomically(
+          dir + "/" + kSpecFile,
+          "# The experiment as `trackgym experiment` loaded it; --resume reads this file.\n" + ConfigToYaml(spec));
+      !s.ok()) {
+    throw std::runtime_error(s.message());
   }
-  fs::rename(path + ".tmp", path);
 }
 
 ExperimentRunner::ExperimentRunner(std::string dir, std::string trackgym_path)
@@ -149,14 +148,9 @@ int ExperimentRunner::Train(const GridRun& run) {
     const TrackGymConfig config = ExperimentRunConfig(spec_, *run.method, *run.stage, run.seed, init_from);
     const std::string config_path = fs::path(run.dir).parent_path().string() + "/" + run.stage->name + ".yaml";
     fs::create_directories(fs::path(run.dir).parent_path());
-    {
-      std::ofstream out(config_path, std::ios::trunc);
-      out << ConfigToYaml(config);
-      out.close();
-      if (!out) {
-        std::fprintf(stderr, "[experiment] cannot write %s\n", config_path.c_str());
-        return kFailed;
-      }
+    if (Status s = ReplaceFileAtomically(config_path, ConfigToYaml(config)); !s.ok()) {
+      std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
+      return kFailed;
     }
     args.insert(args.end(), {"--config", config_path, "--run-dir", run.dir});
   }
@@ -202,7 +196,8 @@ int ExperimentRunner::Train(const GridRun& run) {
     return kFailed;
   }
   // Kept for the experiment's estimate of the time left.
-  std::ofstream(run.dir + "/train_seconds") << std::chrono::duration<double>(Clock::now() - start).count() << '\n';
+  (void)ReplaceFileAtomically(run.dir + "/train_seconds",
+                              std::to_string(std::chrono::duration<double>(Clock::now() - start).count()) + "\n");
   return kDone;
 }
 
@@ -251,11 +246,12 @@ int ExperimentRunner::Evaluate(const GridRun& run) {
   std::ifstream seconds(run.dir + "/train_seconds");
   double train_seconds = 0;
   seconds >> train_seconds;
-  std::ofstream done(run.dir + "/" + kDoneMarker + std::string(".tmp"), std::ios::trunc);
-  done << "train_seconds " << train_seconds << '\n';
-  done.close();
-  if (!done) return kFailed;
-  fs::rename(run.dir + "/" + kDoneMarker + ".tmp", run.dir + "/" + kDoneMarker);
+  if (Status s = ReplaceFileAtomically(run.dir + "/" + kDoneMarker,
+                                      "train_seconds " + std::to_string(train_seconds) + "\n");
+      !s.ok()) {
+    std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
+    return kFailed;
+  }
   return kDone;
 }
 

@@ -1,5 +1,4 @@
 // R2d2Learner checkpoints: atomic directories with a MANIFEST written last.
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -8,6 +7,7 @@
 
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/learner/weights_blob.h"
 
@@ -54,12 +54,12 @@ std::string ReadFile(const fs::path& path) {
   return out.str();
 }
 
-void SyncPath(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
+// The bytes torch::save writes for `value` (a module or an optimizer).
+template <typename T>
+std::string Serialized(const T& value) {
+  std::ostringstream out;
+  torch::save(value, out);
+  return out.str();
 }
 
 // kOk when every file listed in the MANIFEST has its recorded size and CRC.
@@ -106,52 +106,42 @@ Status ReadCheckpointState(const fs::path& dir, const QNetwork& network, const M
 }  // namespace
 
 Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
-  const fs::path final_dir(path);
-  const fs::path tmp = final_dir.string() + ".tmp-" + std::to_string(::getpid());
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
-  if (ec) return Status::Internal("cannot create " + tmp.string() + ": " + ec.message());
-  std::vector<std::string> files(std::begin(kFiles), std::end(kFiles));
+  if (ec) return Status::Internal("cannot create " + tmp + ": " + ec.message());
+  const auto fail = [&](Status s) {
+    fs::remove_all(tmp, ec);  // a failed checkpoint leaves nothing behind (the disk may be full)
+    return s;
+  };
+  // Serialised in memory first, so that every byte written is checked and
+  // the MANIFEST's sizes and CRCs are those of what was meant to be written.
+  std::vector<std::pair<std::string, std::string>> files;
   try {
-    torch::save(online_, (tmp / "online.pt").string());
-    torch::save(target_, (tmp / "target.pt").string());
-    torch::save(*optimizer_, (tmp / "optimizer.pt").string());
-    if (averaged_) {
-      torch::save(averaged_, (tmp / kAveraged).string());
-      files.push_back(kAveraged);
-    }
+    files.emplace_back("online.pt", Serialized(online_));
+    files.emplace_back("target.pt", Serialized(target_));
+    files.emplace_back("optimizer.pt", Serialized(*optimizer_));
+    if (averaged_) files.emplace_back(kAveraged, Serialized(averaged_));
   } catch (const c10::Error& e) {
-    return Status::Internal(std::string("saving checkpoint: ") + e.what_without_backtrace());
+    return fail(Status::Internal(std::string("saving checkpoint: ") + e.what_without_backtrace()));
   }
   CheckpointState state;
   state.counters = {updates_, ArchitectureSignature(online_)};
   state.model = model_;
   state.learning = learning_;
-  std::ofstream(tmp / "state.yaml") << ConfigToYaml(state);
-
+  files.emplace_back("state.yaml", ConfigToYaml(state));
   std::ostringstream manifest;
-  for (const std::string& name : files) {
-    const std::string data = ReadFile(tmp / name);
+  for (const auto& [name, bytes] : files) {
+    if (Status s = WriteFileDurably(tmp + "/" + name, bytes); !s.ok()) return fail(s);
     char crc[9];
-    std::snprintf(crc, sizeof(crc), "%08x", Crc32(data.data(), data.size()));
-    manifest << name << " " << data.size() << " " << crc << "\n";
-    SyncPath(tmp / name);
+    std::snprintf(crc, sizeof(crc), "%08x", Crc32(bytes.data(), bytes.size()));
+    manifest << name << " " << bytes.size() << " " << crc << "\n";
   }
-  {
-    std::ofstream out(tmp / kManifest);
-    out << manifest.str();
-    if (!out) return Status::Internal("cannot write " + (tmp / kManifest).string());
-  }
-  SyncPath(tmp / kManifest);
-  SyncPath(tmp);
-  fs::remove_all(final_dir, ec);
-  fs::rename(tmp, final_dir, ec);
-  if (ec) return Status::Internal("cannot rename checkpoint into place: " + ec.message());
-  SyncPath(final_dir.parent_path().empty() ? fs::path(".") : final_dir.parent_path());
-  return Status::Ok();
+  // Last: a checkpoint without a complete MANIFEST is never used.
+  if (Status s = WriteFileDurably(tmp + "/" + kManifest, manifest.str()); !s.ok()) return fail(s);
+  return PublishDirectory(tmp, path);
 }
-
 
 Status R2d2Learner::LoadWeights(const std::string& path) {
   const fs::path dir(path);

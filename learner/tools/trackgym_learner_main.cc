@@ -28,6 +28,8 @@
 #include "trackgym/common/application.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/deadline.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
@@ -113,8 +115,7 @@ class LearnerApp : public Application {
     spdlog::info("learner: replay server found; training from update {}", learner_.updates());
     RequestBatches(static_cast<uint32_t>(config_.training.prefetch_batches));
     auto last_batch = Clock::now();
-    auto next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(config_.training.checkpoint_period_s));
+    auto next_checkpoint = FirstCheckpointAfter(Clock::now(), config_.training.checkpoint_period_s);
     while (!stop_.stopped() && !Finished()) {
       msg::SampleBatch batch;
       const auto wait_start = Clock::now();
@@ -136,8 +137,7 @@ class LearnerApp : public Application {
       Train(batch);
       if (Clock::now() >= next_checkpoint) {
         Checkpoint();
-        next_checkpoint = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(config_.training.checkpoint_period_s));
+        next_checkpoint = After(Clock::now(), config_.training.checkpoint_period_s);
       }
     }
     return Finish();
@@ -165,14 +165,15 @@ class LearnerApp : public Application {
 
   // False when there is nothing to resume from.
   bool Resume() {
-    const std::string latest = NewestCheckpoint(checkpoint_dir_, kCheckpointMarker);
-    if (latest.empty()) {
+    if (CompleteCheckpoints(checkpoint_dir_, kCheckpointMarker).empty()) {
       spdlog::warn("--resume: no checkpoint in {}; starting fresh", checkpoint_dir_);
       return false;
     }
-    if (Status s = learner_.LoadCheckpoint(latest); !s.ok()) {
-      throw std::runtime_error("--resume " + latest + ": " + s.ToString());
-    }
+    Status refused;
+    const std::string latest = LoadNewestCheckpoint(
+        checkpoint_dir_, kCheckpointMarker, [&](const std::string& path) { return learner_.LoadCheckpoint(path); },
+        &refused);
+    if (latest.empty()) throw std::runtime_error("--resume: no checkpoint in " + checkpoint_dir_ + " loads: " + refused.ToString());
     const std::string state_file = run_dir_ + "/training_state.yaml";
     if (fs::exists(state_file)) {
       const auto state = LoadConfig<TrainingState>(state_file, {});
@@ -317,12 +318,9 @@ class LearnerApp : public Application {
     TrainingState state;
     state.curriculum_level = curriculum_.level();
     state.episodes = episodes_;
-    const std::string path = run_dir_ + "/training_state.yaml";
-    {
-      std::ofstream out(path + ".tmp");
-      out << ConfigToYaml(state);
+    if (Status s = ReplaceFileAtomically(run_dir_ + "/training_state.yaml", ConfigToYaml(state)); !s.ok()) {
+      spdlog::error("training state: {}", s.ToString());
     }
-    fs::rename(path + ".tmp", path);
   }
 
   void Checkpoint() {

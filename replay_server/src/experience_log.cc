@@ -99,6 +99,68 @@ Status ExperienceLogWriter::Flush() {
   return Status::Ok();
 }
 
+namespace {
+
+// Reads one segment's records into `on_record`; false once it said stop.
+// A damaged record — no marker, a length beyond the end or over the limit, a
+// bad CRC, an undecodable payload — is skipped by searching for the next
+// marker after its first byte, never by trusting its length field: one bad
+// byte costs that record only. A marker inside a payload is harmless (the
+// record it seems to start fails its CRC and the search goes on).
+bool ReadSegment(const std::string& segment, const std::string& data,
+                 const std::function<bool(msg::Sequence&&)>& on_record, LogReadReport* report) {
+  const std::string marker(kMagic, 4);
+  size_t pos = 0;
+  // Skips from the damaged record at `pos` to the next marker (or the end).
+  auto skip_damaged = [&](const std::string& what) {
+    const size_t next = data.find(marker, pos + 1);
+    const size_t end = next == std::string::npos ? data.size() : next;
+    if (next == std::string::npos && what.rfind("torn", 0) == 0) {
+      ++report->torn;
+    } else {
+      ++report->corrupt;
+    }
+    report->skipped_bytes += end - pos;
+    report->problems.push_back(segment + " @" + std::to_string(pos) + ": " + what + "; skipped " +
+                               std::to_string(end - pos) + " bytes to " +
+                               (next == std::string::npos ? "the end of the segment" : "the next record marker"));
+    pos = end;
+  };
+  while (pos < data.size()) {
+    if (data.size() - pos < kHeader) {
+      skip_damaged("torn record header");
+      continue;
+    }
+    if (std::memcmp(data.data() + pos, kMagic, 4) != 0) {
+      skip_damaged("no record marker");
+      continue;
+    }
+    uint32_t length = 0, crc = 0;
+    std::memcpy(&length, data.data() + pos + 4, 4);
+    std::memcpy(&crc, data.data() + pos + 8, 4);
+    if (length > kMaxRecord || length > data.size() - pos - kHeader) {
+      skip_damaged("torn record (length " + std::to_string(length) + " beyond the end)");
+      continue;
+    }
+    const auto* payload = reinterpret_cast<const uint8_t*>(data.data() + pos + kHeader);
+    msg::Sequence sequence;
+    if (Crc32(payload, length) != crc) {
+      skip_damaged("corrupt record (CRC mismatch)");
+      continue;
+    }
+    if (!DeserializeMessage(payload, length, &sequence)) {
+      skip_damaged("corrupt record (payload does not decode)");
+      continue;
+    }
+    pos += kHeader + length;
+    ++report->records;
+    if (!on_record(std::move(sequence))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 Status ReadExperienceLog(const std::string& dir, const std::function<bool(msg::Sequence&&)>& on_record,
                          LogReadReport* report) {
   if (!fs::is_directory(dir)) return Status::NotFound("experience log " + dir + " not found");
@@ -106,50 +168,7 @@ Status ReadExperienceLog(const std::string& dir, const std::function<bool(msg::S
     std::ifstream in(segment, std::ios::binary);
     std::ostringstream buffer;
     buffer << in.rdbuf();
-    const std::string data = buffer.str();
-    size_t pos = 0;
-    auto problem = [&](size_t offset, const std::string& what) {
-      report->problems.push_back(segment + " @" + std::to_string(offset) + ": " + what);
-    };
-    while (pos < data.size()) {
-      if (data.size() - pos < kHeader) {
-        ++report->torn;
-        report->skipped_bytes += data.size() - pos;
-        problem(pos, "torn record header at the end of the segment");
-        break;
-      }
-      if (std::memcmp(data.data() + pos, kMagic, 4) != 0) {
-        // Lost sync: resume at the next record marker.
-        const size_t next = data.find(std::string(kMagic, 4), pos + 1);
-        const size_t end = next == std::string::npos ? data.size() : next;
-        report->skipped_bytes += end - pos;
-        ++report->corrupt;
-        problem(pos, "no record marker; skipped " + std::to_string(end - pos) + " bytes");
-        pos = end;
-        continue;
-      }
-      uint32_t length = 0, crc = 0;
-      std::memcpy(&length, data.data() + pos + 4, 4);
-      std::memcpy(&crc, data.data() + pos + 8, 4);
-      if (length > kMaxRecord || pos + kHeader + length > data.size()) {
-        ++report->torn;
-        report->skipped_bytes += data.size() - pos;
-        problem(pos, "torn record (length " + std::to_string(length) + " beyond the end)");
-        break;
-      }
-      const auto* payload = reinterpret_cast<const uint8_t*>(data.data() + pos + kHeader);
-      msg::Sequence sequence;
-      if (Crc32(payload, length) != crc || !DeserializeMessage(payload, length, &sequence)) {
-        ++report->corrupt;
-        report->skipped_bytes += kHeader + length;
-        problem(pos, "corrupt record (CRC mismatch)");
-        pos += kHeader + length;
-        continue;
-      }
-      pos += kHeader + length;
-      ++report->records;
-      if (!on_record(std::move(sequence))) return Status::Ok();
-    }
+    if (!ReadSegment(segment, buffer.str(), on_record, report)) break;
   }
   return Status::Ok();
 }

@@ -9,6 +9,7 @@
 
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_error.h"
+#include "trackgym/common/deadline.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 
@@ -33,6 +34,11 @@ constexpr char kCheckpointMarker[] = "DONE";
 }  // namespace
 
 std::string LatestCheckpoint(const std::string& dir) { return NewestCheckpoint(dir, kCheckpointMarker); }
+
+std::string RestoreNewestCheckpoint(const std::string& dir, Table* table, Status* refused) {
+  return LoadNewestCheckpoint(dir, kCheckpointMarker, [&](const std::string& path) { return table->Restore(path); },
+                              refused);
+}
 
 ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table,
                              const ReplayConfig& config)
@@ -136,13 +142,13 @@ void ReplayService::PriorityLoop() {
 
 void ReplayService::StatusLoop() {
   const auto start = std::chrono::steady_clock::now();
-  auto next_checkpoint = start + std::chrono::duration<double>(config_.checkpoint_period_s);
+  auto next_checkpoint = FirstCheckpointAfter(start, config_.checkpoint_period_s);
   while (!stop_.WaitFor(std::chrono::duration<double>(config_.status_period_s))) {
     const auto now = std::chrono::steady_clock::now();
     PublishStatus(std::chrono::duration<double>(now - start).count());
     if (now >= next_checkpoint) {
       if (Status s = CheckpointNow(); !s.ok()) spdlog::error("replay checkpoint failed: {}", s.ToString());
-      next_checkpoint = now + std::chrono::duration<double>(config_.checkpoint_period_s);
+      next_checkpoint = After(now, config_.checkpoint_period_s);
     }
   }
 }

@@ -1,6 +1,5 @@
 #include "trackgym/replay/table.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include "trackgym/common/cdr_codec.h"
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/config_error.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/common/frame_codec.h"
 
 namespace trackgym::replay {
@@ -37,14 +37,6 @@ bool Get(const std::string& in, size_t* pos, T* v) {
   return true;
 }
 
-void SyncPath(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
 uint64_t MetaBytes(const msg::Sequence& s) {
   return 4 * (s.lstm_h().size() + s.lstm_c().size() + s.vector_obs().size() + s.rewards().size() +
               s.discounts().size()) +
@@ -64,7 +56,8 @@ void TableConfig::Validate() const {
               std::to_string(importance_exponent), "must be in [0, 1]");
   ConfigCheck(importance_anneal_samples >= 1, "importance_anneal_samples",
               std::to_string(importance_anneal_samples), "must be >= 1");
-  ConfigCheck(samples_per_insert > 0, "samples_per_insert", std::to_string(samples_per_insert), "must be > 0");
+  ConfigCheck(std::isfinite(samples_per_insert) && samples_per_insert > 0, "samples_per_insert",
+              std::to_string(samples_per_insert), "must be a finite number > 0");
   ConfigCheck(min_size_to_sample >= 1, "min_size_to_sample", std::to_string(min_size_to_sample), "must be >= 1");
   ConfigCheck(error_buffer >= 1, "error_buffer", std::to_string(error_buffer),
               "must be >= 1 (or sampling and inserting could both wait)");
@@ -272,28 +265,23 @@ Status Table::Checkpoint(const std::string& dir) const {
       data.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     }
   }
-  const fs::path final_dir(dir), tmp(dir + ".tmp-" + std::to_string(::getpid()));
+  const std::string tmp = dir + ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
-  if (ec) return Status::Internal("cannot create " + tmp.string() + ": " + ec.message());
-  {
-    std::ofstream out(tmp / "table.bin", std::ios::binary);
-    out.write(data.data(), static_cast<std::streamsize>(data.size()));
-    if (!out) return Status::Internal("cannot write " + (tmp / "table.bin").string());
+  if (ec) return Status::Internal("cannot create " + tmp + ": " + ec.message());
+  char done[64];
+  std::snprintf(done, sizeof(done), "%llu %x\n", static_cast<unsigned long long>(data.size()),
+                Crc32(data.data(), data.size()));
+  // The DONE marker last: a checkpoint without it is never restored. A
+  // failed write (a full disk) leaves nothing behind.
+  for (const auto& [name, bytes] : {std::pair<const char*, std::string_view>{"table.bin", data}, {"DONE", done}}) {
+    if (Status s = WriteFileDurably(tmp + "/" + name, bytes); !s.ok()) {
+      fs::remove_all(tmp, ec);
+      return s;
+    }
   }
-  SyncPath(tmp / "table.bin");
-  {
-    std::ofstream done(tmp / "DONE");
-    done << data.size() << " " << std::hex << Crc32(data.data(), data.size()) << "\n";
-  }
-  SyncPath(tmp / "DONE");
-  SyncPath(tmp);
-  fs::remove_all(final_dir, ec);
-  fs::rename(tmp, final_dir, ec);
-  if (ec) return Status::Internal("cannot rename checkpoint into place: " + ec.message());
-  SyncPath(final_dir.has_parent_path() ? final_dir.parent_path() : fs::path("."));
-  return Status::Ok();
+  return PublishDirectory(tmp, dir);
 }
 
 Status Table::Restore(const std::string& dir) {

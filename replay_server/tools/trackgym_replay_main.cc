@@ -27,13 +27,15 @@ class ReplayApp : public Application {
       : table_(config.replay.table),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-replay")) {
     if (restore) {
-      const std::string latest = LatestCheckpoint(config.replay.checkpoint_dir);
-      if (latest.empty()) {
-        spdlog::warn("--restore: no complete checkpoint in '{}', starting empty", config.replay.checkpoint_dir);
-      } else if (Status s = table_.Restore(latest); !s.ok()) {
-        throw std::runtime_error("--restore " + latest + ": " + s.ToString());
-      } else {
+      const std::string& dir = config.replay.checkpoint_dir;
+      Status refused;
+      const std::string latest = RestoreNewestCheckpoint(dir, &table_, &refused);
+      if (!latest.empty()) {
         spdlog::info("restored {} items from {}", table_.stats().items, latest);
+      } else if (refused.ok()) {
+        spdlog::warn("--restore: no complete checkpoint in '{}', starting empty", dir);
+      } else {
+        throw std::runtime_error("--restore: no checkpoint in " + dir + " loads: " + refused.ToString());
       }
     }
     if (!preload.empty()) {

@@ -3,12 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "child_process.h"
 #include "learner_batches.h"
+#include "small_disk.h"
+#include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/learner/sequence_targets.h"
 #include "trackgym/learner/weights_blob.h"
 
@@ -188,6 +194,24 @@ TEST_F(CheckpointTest, ResumingContinuesBitExact) {
   EXPECT_EQ(ExportWeights(b.policy()).bytes, ExportWeights(a.policy()).bytes);
 }
 
+TEST_F(CheckpointTest, AFullDiskLeavesNoBrokenCheckpointAndNoTemporaryFiles) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
+  trackgym::testing::SmallDisk disk(Path("disk"), "64k");  // a tiny learner's checkpoint needs ~150 KB
+  ASSERT_TRUE(disk.mounted()) << std::strerror(errno);
+  R2d2Learner a(TinyModel(), TinyLearning());
+  a.Update(RandomBatch(TinyModel(), 2, 6, 8));
+  const Status full = a.SaveCheckpoint(Path("disk") + "/checkpoint-1");
+  EXPECT_EQ(full.code(), StatusCode::kInternal);
+  EXPECT_NE(full.message().find("No space left on device"), std::string::npos) << full.ToString();
+  EXPECT_TRUE(std::filesystem::is_empty(Path("disk"))) << "no checkpoint and no temporary directory left";
+
+  ASSERT_TRUE(disk.Resize("4m"));
+  ASSERT_TRUE(a.SaveCheckpoint(Path("disk") + "/checkpoint-1").ok()) << "space again: written";
+  R2d2Learner b(TinyModel(), TinyLearning());
+  ASSERT_TRUE(b.LoadCheckpoint(Path("disk") + "/checkpoint-1").ok());
+  EXPECT_EQ(ExportWeights(b.online()).bytes, ExportWeights(a.online()).bytes);
+}
+
 TEST_F(CheckpointTest, TruncatedCorruptOrIncompleteCheckpointsAreRefused) {
   R2d2Learner a(TinyModel(), TinyLearning());
   a.Update(RandomBatch(TinyModel(), 2, 6, 8));
@@ -216,6 +240,31 @@ TEST_F(CheckpointTest, TruncatedCorruptOrIncompleteCheckpointsAreRefused) {
   EXPECT_NE(incomplete.message().find("incomplete"), std::string::npos);
   EXPECT_EQ(ExportWeights(b.online()).bytes, before) << "a refused checkpoint changes nothing";
   EXPECT_TRUE(b.LoadCheckpoint(Path("good")).ok());
+}
+
+TEST_F(CheckpointTest, ResumeFallsBackToTheNewestCheckpointThatLoads) {
+  std::filesystem::create_directories(Path("run"));
+  R2d2Learner a(TinyModel(), TinyLearning());
+  a.Update(RandomBatch(TinyModel(), 2, 6, 8));
+  ASSERT_TRUE(a.SaveCheckpoint(Path("run/checkpoint-1")).ok());
+  const auto first = ExportWeights(a.online()).bytes;
+  a.Update(RandomBatch(TinyModel(), 2, 6, 9));
+  ASSERT_TRUE(a.SaveCheckpoint(Path("run/checkpoint-2")).ok());
+  std::filesystem::resize_file(Path("run/checkpoint-2/online.pt"), 100);  // bit rot after it was published
+
+  R2d2Learner b(TinyModel(), TinyLearning());
+  Status refused;
+  const std::string loaded = LoadNewestCheckpoint(
+      Path("run"), "MANIFEST", [&](const std::string& path) { return b.LoadCheckpoint(path); }, &refused);
+  EXPECT_EQ(loaded, Path("run/checkpoint-1"));
+  EXPECT_EQ(refused.code(), StatusCode::kDataLoss);
+  EXPECT_NE(refused.message().find("online.pt"), std::string::npos) << refused.ToString();
+  EXPECT_EQ(ExportWeights(b.online()).bytes, first);
+  EXPECT_EQ(b.updates(), 1);
+
+  std::filesystem::resize_file(Path("run/checkpoint-1/online.pt"), 100);
+  EXPECT_EQ(LoadNewestCheckpoint(Path("run"), "MANIFEST", [&](const std::string& path) { return b.LoadCheckpoint(path); }),
+            "");
 }
 
 TEST_F(CheckpointTest, AnotherArchitectureIsRefused) {

@@ -80,6 +80,67 @@ TEST_F(ExperienceLogTest, CorruptRecordIsSkippedAndTheRestRead) {
   EXPECT_EQ(SerializeToBytes(read[1]), SerializeToBytes(MakeSequence(2, 20)));
 }
 
+// One byte of a record's header or payload damaged, as a bad disk or a
+// stray write would: the reader recovers every other record, before and
+// after, whichever field it hit.
+struct Damage {
+  const char* name;
+  size_t offset;  // within the record: 0-3 marker, 4-7 length (little-endian), 8-11 CRC, then payload
+  uint8_t flip;   // the bits flipped in that byte
+};
+
+class ExperienceLogDamageTest : public ExperienceLogTest, public ::testing::WithParamInterface<Damage> {};
+
+TEST_P(ExperienceLogDamageTest, EveryOtherRecordIsRecovered) {
+  constexpr int kRecords = 20, kDamaged = 7;
+  WriteRecords(kRecords, 1 << 24);
+  const std::string segment = LogSegments(Dir()).back();
+  const size_t record_bytes = std::filesystem::file_size(segment) / kRecords;  // records are equal-sized
+  {
+    std::fstream f(segment, std::ios::in | std::ios::out | std::ios::binary);
+    const auto at = static_cast<std::streamoff>(kDamaged * record_bytes + GetParam().offset);
+    f.seekg(at);
+    const char byte = static_cast<char>(f.get() ^ GetParam().flip);
+    f.seekp(at);
+    f.put(byte);
+  }
+  LogReadReport report;
+  const auto read = ReadAll(&report);
+  ASSERT_EQ(read.size(), static_cast<size_t>(kRecords - 1)) << report.problems.front();
+  EXPECT_EQ(report.corrupt, 1u);
+  EXPECT_EQ(report.torn, 0u);
+  EXPECT_EQ(report.skipped_bytes, record_bytes);
+  ASSERT_EQ(report.problems.size(), 1u);
+  EXPECT_NE(report.problems[0].find("@" + std::to_string(kDamaged * record_bytes)), std::string::npos)
+      << report.problems[0];
+  for (int i = 0, r = 0; i < kRecords; ++i) {
+    if (i == kDamaged) continue;
+    EXPECT_EQ(SerializeToBytes(read[r++]), SerializeToBytes(MakeSequence(2, i * 10))) << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EachField, ExperienceLogDamageTest,
+    ::testing::Values(Damage{"marker", 1, 0x20}, Damage{"length_beyond_the_end", 7, 0x40},
+                      Damage{"length_off_by_one", 4, 0x01}, Damage{"length_second_byte", 5, 0x10},
+                      Damage{"crc", 9, 0x55}, Damage{"payload", 100, 0x42}),
+    [](const ::testing::TestParamInfo<Damage>& info) { return std::string(info.param.name); });
+
+TEST_F(ExperienceLogTest, ALengthBeyondTheEndOfTheLastRecordIsTorn) {
+  WriteRecords(5, 1 << 20);
+  const std::string segment = LogSegments(Dir()).back();
+  const size_t record_bytes = std::filesystem::file_size(segment) / 5;
+  {
+    std::fstream f(segment, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(4 * record_bytes + 6));
+    f.put('\x7f');
+  }
+  LogReadReport report;
+  EXPECT_EQ(ReadAll(&report).size(), 4u);
+  EXPECT_EQ(report.torn, 1u);
+  EXPECT_EQ(report.corrupt, 0u);
+}
+
 TEST_F(ExperienceLogTest, GarbageBetweenRecordsIsSkippedToTheNextMarker) {
   WriteRecords(2, 1 << 20);
   { std::ofstream(LogSegments(Dir()).back(), std::ios::app | std::ios::binary) << "garbage-bytes"; }

@@ -6,9 +6,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "trackgym/common/status.h"
 
 namespace trackgym {
 
@@ -18,6 +21,13 @@ std::vector<std::pair<uint64_t, std::string>> CompleteCheckpoints(const std::str
 
 // The newest complete checkpoint's path, "" if none.
 std::string NewestCheckpoint(const std::string& dir, const std::string& marker);
+
+// Offers the complete checkpoints of `dir` to `load`, newest first, until it
+// accepts one, and returns that one's path; each refused one is logged as a
+// warning naming it and why (a damaged checkpoint costs one period, not the
+// run). "" when none loads, with the last refusal in `*last_error` (if given).
+std::string LoadNewestCheckpoint(const std::string& dir, const std::string& marker,
+                                 const std::function<Status(const std::string&)>& load, Status* last_error = nullptr);
 
 // Removes all but the newest `keep` complete checkpoints.
 void PruneCheckpoints(const std::string& dir, const std::string& marker, size_t keep);

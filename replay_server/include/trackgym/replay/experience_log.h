@@ -5,7 +5,9 @@
 // offline (preloading a table, or `trackgym-play` re-publishing it).
 //
 // A torn or corrupt record (a crash mid-write, a bad disk) is detected by
-// its length and CRC, reported and skipped; everything before it is kept.
+// its marker, length and CRC, reported and skipped: the reader resumes at
+// the next record marker, so every intact record before and after it is
+// read, whichever header field or payload byte was damaged.
 // Writer and reader are each for one thread.
 
 #include <trackgym/msg/Experience.h>
@@ -49,8 +51,8 @@ class ExperienceLogWriter {
 
 struct LogReadReport {
   uint64_t records = 0;    // good records delivered
-  uint64_t corrupt = 0;    // records skipped for a bad CRC or undecodable payload
-  uint64_t torn = 0;       // segments ending in an incomplete record
+  uint64_t corrupt = 0;    // damaged stretches skipped (bad marker, length, CRC or payload) with a record after
+  uint64_t torn = 0;       // segments ending in an incomplete record (no record after it)
   uint64_t skipped_bytes = 0;
   std::vector<std::string> problems;  // one line each: segment, offset, what
 };

@@ -3,9 +3,12 @@
 
 #include <string>
 
+#include "trackgym/common/status.h"
 #include "trackgym/replay/table_config.h"
 
 namespace trackgym::replay {
+
+class Table;
 
 struct ReplayConfig {
   TableConfig table;
@@ -32,5 +35,10 @@ struct ReplayConfig {
 
 // The newest checkpoint-N directory in `dir` with a DONE marker; "" if none.
 std::string LatestCheckpoint(const std::string& dir);
+
+// Restores `table` from the newest checkpoint of `dir` that restores, skipping
+// (with a warning naming it) any that does not; returns its path, or "" when
+// there is none (`*refused` ok) or none restores (`*refused` the last error).
+std::string RestoreNewestCheckpoint(const std::string& dir, Table* table, Status* refused);
 
 }  // namespace trackgym::replay
