@@ -7,8 +7,8 @@
 //  - a bare LibTorch forward + backward + Adam of the same network on the
 //    same input in the same precision, and the ratio bare / full time, next to the same ratio of
 //    their FLOPs (the target network's pass is work a bare pass does not do);
-//  - the peak of the same threads: a 2048³ matrix product through LibTorch,
-//    in float32 and in bfloat16;
+//  - the peak of the same threads: a 2048³ product through LibTorch (matmul
+//    or 1×1 convolution, the faster), in float32 and in bfloat16;
 //  - acting latency: one observation, batch 1, 1 thread, float32.
 // Rows: the basic preset's network (configs/basic.yaml, or --config) and the
 // paper's Fig. 5 network (the model defaults) at 45×128 and 90×256.
@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -97,11 +98,18 @@ double PassFlops(const ObservationMacs& macs, double forward, double backward) {
   return 2 * (forward * macs.total() + backward * (2 * macs.total() - macs.first_conv));
 }
 
-double MatmulGflops(torch::ScalarType dtype) {
+// The peak of these threads in `dtype`: the faster of a 2048³ matrix product
+// (OpenBLAS for float32, oneDNN for bfloat16) and the same product as a 1×1
+// convolution (oneDNN, channels-last) — OpenBLAS 0.3.21 runs AVX2 kernels on
+// this CPU, oneDNN AVX-512.
+double PeakGflops(torch::ScalarType dtype) {
   const int64_t n = 2048;
   const torch::Tensor a = torch::rand({n, n}).to(dtype), b = torch::rand({n, n}).to(dtype);
-  const double s = SecondsPerCall(5, [&] { (void)torch::mm(a, b); });
-  return 2.0 * n * n * n / s / 1e9;
+  const double mm = SecondsPerCall(5, [&] { (void)torch::mm(a, b); });
+  const torch::Tensor x = torch::rand({2, n, 32, 32}).to(dtype).contiguous(torch::MemoryFormat::ChannelsLast);
+  const torch::Tensor w = torch::rand({n, n, 1, 1}).to(dtype).contiguous(torch::MemoryFormat::ChannelsLast);
+  const double conv = SecondsPerCall(5, [&] { (void)torch::conv2d(x, w); });
+  return 2.0 * n * n * n / std::min(mm, conv) / 1e9;
 }
 
 struct Row {
@@ -143,11 +151,12 @@ int main(int argc, char** argv) {
   }
 
   torch::set_num_threads(threads);
-  const double peak32 = MatmulGflops(torch::kFloat), peak16 = MatmulGflops(torch::kBFloat16);
+  const double peak32 = PeakGflops(torch::kFloat), peak16 = PeakGflops(torch::kBFloat16);
   std::printf("batch %d x %d steps (burn-in %d), %d threads for learning, 1 for acting\n", batch_size, sequence,
               burn_in, threads);
-  std::printf("peak of these threads (2048^3 matmul): float32 %.0f GFLOP/s, bfloat16 %.0f GFLOP/s\n", peak32,
-              peak16);
+  std::printf("peak of these threads (2048^3 product, as a matmul or a 1x1 conv): float32 %.0f GFLOP/s, "
+              "bfloat16 %.0f GFLOP/s\n",
+              peak32, peak16);
   std::printf("%-6s %-8s %-9s %8s %9s %9s %9s %10s %7s %8s %7s %9s %9s %8s\n", "net", "input", "precision", "params",
               "update s", "updates/s", "learned/s", "GFLOP/upd", "GFLOP/s", "of peak", "bare s", "bare/full",
               "FLOP b/f", "act ms");
