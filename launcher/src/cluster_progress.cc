@@ -57,16 +57,17 @@ std::string FormatClock(double seconds) {
   return buf;
 }
 
-std::string ClusterProgress::Line(double elapsed_s, double duration_s, int restarts, double now_s) const {
+std::string ClusterProgress::Line(double elapsed_s, double duration_s, const std::string& restarts,
+                                  double now_s) const {
   const ClusterTotals t = Totals(now_s);
   char buf[320];
   std::snprintf(buf, sizeof(buf),
                 "%s / %s  episodes %.0f  success %.0f%% (level %.0f)  env %.0f steps/s (%d actors)  "
-                "%.2f upd/s  wait %.0f%%  replay %.0f  weights v%.0f (actors %.0f behind)  restarts %d",
+                "%.2f upd/s  wait %.0f%%  replay %.0f  weights v%.0f (actors %.0f behind)  restarts %s",
                 FormatClock(elapsed_s).c_str(), FormatClock(duration_s).c_str(), t.episodes, 100 * t.success_rate,
                 t.curriculum_level, t.env_steps_per_s, t.actors, t.updates_per_s, 100 * t.data_wait_fraction,
                 t.replay_items, t.weights_version,
-                t.actors > 0 ? std::max(0.0, t.weights_version - t.min_actor_weights_version) : 0.0, restarts);
+                t.actors > 0 ? std::max(0.0, t.weights_version - t.min_actor_weights_version) : 0.0, restarts.c_str());
   return buf;
 }
 

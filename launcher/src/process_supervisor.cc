@@ -20,6 +20,10 @@ int ExitCode(int status) {
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return -1;
 }
+
+bool RestartsAfter(RestartPolicy policy, int code) {
+  return policy == RestartPolicy::kAlways || (policy == RestartPolicy::kOnFailure && code != 0);
+}
 }  // namespace
 
 ProcessSupervisor::ProcessSupervisor(std::chrono::milliseconds restart_delay) : restart_delay_(restart_delay) {}
@@ -33,11 +37,11 @@ ProcessSupervisor::~ProcessSupervisor() {
   }
 }
 
-pid_t ProcessSupervisor::Spawn(const ChildSpec& spec) {
+pid_t ProcessSupervisor::Spawn(const ChildSpec& spec, const std::vector<std::string>& args) {
   const int log = ::open(spec.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot open " + spec.log_file + ": " + std::strerror(errno));
   std::vector<char*> argv;
-  for (const auto& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
@@ -70,7 +74,7 @@ pid_t ProcessSupervisor::Spawn(const ChildSpec& spec) {
 void ProcessSupervisor::Start(const ChildSpec& spec) {
   Child child;
   child.spec = spec;
-  child.pid = Spawn(spec);
+  child.pid = Spawn(spec, spec.argv);
   if (Child* existing = Find(spec.name)) {
     *existing = std::move(child);
   } else {
@@ -86,15 +90,17 @@ std::vector<ChildExit> ProcessSupervisor::Poll() {
       int status = 0;
       if (::waitpid(c.pid, &status, WNOHANG) != c.pid) continue;
       c.pid = -1;
-      ChildExit e{c.spec.name, ExitCode(status), c.spec.restart};
-      if (c.spec.restart) {
+      const int code = ExitCode(status);
+      ChildExit e{c.spec.name, code, RestartsAfter(c.spec.restart, code)};
+      if (e.restarted) {
         c.awaiting_restart = true;
         c.restart_at = now + restart_delay_;
       }
       exits.push_back(e);
     } else if (c.awaiting_restart && now >= c.restart_at) {
       c.awaiting_restart = false;
-      c.pid = Spawn(c.spec);
+      c.pid = Spawn(c.spec, c.spec.restart_argv.empty() ? c.spec.argv : c.spec.restart_argv);
+      ++c.restarts;
       ++restarts_;
     }
   }
@@ -107,7 +113,7 @@ void ProcessSupervisor::Stop(const std::vector<std::string>& names, std::chrono:
     Child* c = Find(name);
     if (c == nullptr) continue;
     c->awaiting_restart = false;
-    c->spec.restart = false;
+    c->spec.restart = RestartPolicy::kNever;
     if (c->pid > 0) {
       ::kill(-c->pid, SIGTERM);  // its whole process group
       stopping.push_back(c);
@@ -140,6 +146,14 @@ bool ProcessSupervisor::running(const std::string& name) const {
 pid_t ProcessSupervisor::pid(const std::string& name) const {
   const Child* c = Find(name);
   return c == nullptr ? -1 : c->pid;
+}
+
+std::map<std::string, int> ProcessSupervisor::RestartsByRole() const {
+  std::map<std::string, int> by_role;
+  for (const Child& c : children_) {
+    if (c.restarts > 0) by_role[c.spec.name.substr(0, c.spec.name.find('-'))] += c.restarts;
+  }
+  return by_role;
 }
 
 std::string ProcessSupervisor::Table() const {

@@ -7,7 +7,8 @@
 //   trackgym experiment SPEC.yaml --dir DIR | --resume DIR
 //
 // train starts a replay server, a learner and N actors on this machine, keeps
-// them alive (a dead actor is restarted), shows progress on one line, and
+// them alive (a dead actor is restarted; a dead learner or replay server is
+// restarted from its newest checkpoint), shows progress on one line, and
 // stops everything in order on Ctrl-C or at the end of the duration: actors,
 // then the learner (final checkpoint), then the replay server (final
 // checkpoint). Each learner checkpoint is evaluated as it appears (see
@@ -33,6 +34,7 @@
 #include <mutex>
 #include <optional>
 #include <regex>
+#include <set>
 #include <thread>
 
 #include "trackgym/common/application.h"
@@ -89,6 +91,14 @@ double ParseDuration(const std::string& text) {
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   if (Status s = ReplaceFileAtomically(path, text); !s.ok()) throw std::runtime_error(s.message());
+}
+
+// A server that keeps dying has a cause that restarting will not fix.
+constexpr int kMaxServerRestarts = 5;
+
+std::vector<std::string> WithFlag(std::vector<std::string> argv, const std::string& flag) {
+  if (!flag.empty()) argv.push_back(flag);
+  return argv;
 }
 
 std::string TimestampedRunDir() {
@@ -164,6 +174,12 @@ class TrainApp : public Application {
     fs::create_directories(run_dir_);
     if (Status s = RunDirectoryLock::Acquire(run_dir_, &lock_); !s.ok()) throw std::runtime_error(s.message());
     if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
+    if (config_.replay.log_dir.empty()) {
+      // A recovery log: a restarted replay server replays what arrived
+      // after its checkpoint; pruned to what the checkpoints do not hold.
+      config_.replay.log_dir = run_dir_ + "/experience_log";
+      config_.replay.log_prune = true;
+    }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     actors_ = options.actors > 0 ? options.actors : cores;
     fs::create_directories(run_dir_ + "/logs");
@@ -180,25 +196,27 @@ class TrainApp : public Application {
   }
 
   int run() override {
-    const auto shm_before = FastDdsShmFiles();
+    shm_before_ = FastDdsShmFiles();
     const bool resume = !options_.resume.empty();
     start_ = Clock::now();
     std::printf("trackgym train: %d actors, %s, run directory %s\n", actors_, FormatClock(duration_s_).c_str(),
                 run_dir_.c_str());
-    std::vector<std::string> replay{ToolPath("trackgym-replay", TRACKGYM_REPLAY_PATH), "--config", config_path_};
-    if (resume) replay.push_back("--restore");
-    supervisor_.Start({"replay", replay, run_dir_ + "/logs/replay.log", false});
-    std::vector<std::string> learner{ToolPath("trackgym-learner", TRACKGYM_LEARNER_PATH), "--config", config_path_,
-                                     "--run-dir", run_dir_};
-    if (resume) learner.push_back("--resume");
-    supervisor_.Start({"learner", learner, run_dir_ + "/logs/learner.log", false});
+    // A server that dies is restarted from its own newest checkpoint; one
+    // that finishes (the learner at max_episodes) is not.
+    const std::vector<std::string> replay{ToolPath("trackgym-replay", TRACKGYM_REPLAY_PATH), "--config",
+                                          config_path_};
+    supervisor_.Start({"replay", WithFlag(replay, resume ? "--restore" : ""), run_dir_ + "/logs/replay.log",
+                       RestartPolicy::kOnFailure, WithFlag(replay, "--restore")});
+    const std::vector<std::string> learner{ToolPath("trackgym-learner", TRACKGYM_LEARNER_PATH), "--config",
+                                           config_path_, "--run-dir", run_dir_};
+    supervisor_.Start({"learner", WithFlag(learner, resume ? "--resume" : ""), run_dir_ + "/logs/learner.log",
+                       RestartPolicy::kOnFailure, WithFlag(learner, "--resume")});
     for (int i = 0; i < actors_; ++i) {
       const std::string name = "actor-" + std::to_string(i);
       supervisor_.Start({name,
                          {ToolPath("trackgym-actor", TRACKGYM_ACTOR_PATH), "--config", config_path_, "--actor-id",
                           std::to_string(i), "--num-actors", std::to_string(actors_)},
-                         run_dir_ + "/logs/" + name + ".log",
-                         true});
+                         run_dir_ + "/logs/" + name + ".log", RestartPolicy::kAlways, {}});
     }
     WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
     if (evaluator_) evaluation_thread_ = std::thread([this] { EvaluateWhileTraining(); });
@@ -210,7 +228,7 @@ class TrainApp : public Application {
       std::fflush(stdout);
       EvaluateNewestCheckpoint([] { return true; });
     }
-    const int removed = RemoveOrphanedShm(shm_before);
+    const int removed = RemoveOrphanedShm(shm_before_);
     if (removed > 0) spdlog::info("removed {} shared-memory files left by killed processes", removed);
     Summarize();
     return code;
@@ -282,9 +300,18 @@ class TrainApp : public Application {
         }
       }
       for (const ChildExit& e : supervisor_.Poll()) {
+        if (e.restarted && (e.name == "learner" || e.name == "replay") &&
+            supervisor_.RestartsByRole()[e.name] >= kMaxServerRestarts) {
+          if (tty) std::printf("\n");
+          spdlog::error("{} exited with code {} after {} restarts; stopping the run (see {}/logs/{}.log)", e.name,
+                        e.code, kMaxServerRestarts, run_dir_, e.name);
+          return 1;
+        }
         if (e.restarted) {
           if (tty) std::printf("\n");
           spdlog::warn("{} exited with code {}; restarting it", e.name, e.code);
+          // Its shared-memory files, before its successor opens the same ports.
+          RemoveOrphanedShm(shm_before_);
         } else if (e.name == "learner" && e.code == 0) {
           if (tty) std::printf("\n");
           spdlog::info("learner finished (training.max_updates or training.max_episodes reached)");
@@ -304,7 +331,7 @@ class TrainApp : public Application {
       const auto since = Clock::now() - last_line;
       if ((tty && since >= 1s) || since >= 30s) {
         const std::string line =
-            progress_.Line(Now(), duration_s_, supervisor_.restarts(), Now()) + EvaluationSummary();
+            progress_.Line(Now(), duration_s_, RestartsText(), Now()) + EvaluationSummary();
         if (tty) {
           std::printf("\r\033[K%s", line.c_str());
         } else {
@@ -332,15 +359,33 @@ class TrainApp : public Application {
     fs::remove(run_dir_ + "/processes");
   }
 
+  // "0", or "3 (actor 2, learner 1)".
+  std::string RestartsText() const {
+    const auto by_role = supervisor_.RestartsByRole();
+    if (by_role.empty()) return "0";
+    std::string text = std::to_string(supervisor_.restarts()) + " (";
+    for (const auto& [role, n] : by_role) text += (text.back() == '(' ? "" : ", ") + role + " " + std::to_string(n);
+    return text + ")";
+  }
+
+  // "no restarts", or "2 actor, 1 learner restarts".
+  std::string RolesRestarted() const {
+    std::string text;
+    for (const auto& [role, n] : supervisor_.RestartsByRole()) {
+      text += (text.empty() ? "" : ", ") + std::to_string(n) + " " + role;
+    }
+    return text.empty() ? "no restarts" : text + " restarts";
+  }
+
   void Summarize() {
     const ClusterTotals t = progress_.Totals(Now());
     const double elapsed = Now();
     std::printf(
         "trackgym train: %.0f s, %.0f env steps (%.1f steps/s), %.0f updates (%.2f/s), data wait %.1f%%, "
-        "%.0f episodes, recent success %.0f%%, curriculum level %.0f, %d actor restarts\n",
+        "%.0f episodes, recent success %.0f%%, curriculum level %.0f, %s\n",
         elapsed, t.env_steps, t.env_steps / std::max(elapsed, 1.0), t.updates, t.updates / std::max(elapsed, 1.0),
         wait_fraction_samples_ ? 100 * wait_fraction_sum_ / wait_fraction_samples_ : 0.0, t.episodes,
-        100 * t.success_rate, t.curriculum_level, supervisor_.restarts());
+        100 * t.success_rate, t.curriculum_level, RolesRestarted().c_str());
     if (!latency_samples_ms_.empty()) {
       std::vector<double> sorted = latency_samples_ms_;
       std::sort(sorted.begin(), sorted.end());
@@ -371,6 +416,7 @@ class TrainApp : public Application {
   std::string run_dir_;
   std::unique_ptr<RunDirectoryLock> lock_;  // held by the children too
   std::atomic<bool> hurry_{false};
+  std::set<std::string> shm_before_;  // Fast DDS files that were there before the run
   std::string config_path_;
   double duration_s_ = 0;
   int actors_ = 1;

@@ -43,6 +43,19 @@ std::vector<std::string> LogSegments(const std::string& dir) {
   return segments;
 }
 
+uint64_t SegmentNumber(const std::string& path) {
+  return std::stoull(fs::path(path).filename().string().substr(8));  // after "segment-"
+}
+
+int RemoveSegmentsBefore(const std::string& dir, uint64_t first_kept) {
+  int removed = 0;
+  for (const std::string& segment : LogSegments(dir)) {
+    std::error_code ec;
+    if (SegmentNumber(segment) < first_kept && fs::remove(segment, ec)) ++removed;
+  }
+  return removed;
+}
+
 ExperienceLogWriter::ExperienceLogWriter(const std::string& dir, uint64_t segment_bytes)
     : dir_(dir), segment_bytes_(segment_bytes) {
   std::error_code ec;
@@ -50,7 +63,7 @@ ExperienceLogWriter::ExperienceLogWriter(const std::string& dir, uint64_t segmen
   if (ec) throw std::runtime_error("experience log: cannot create " + dir_ + ": " + ec.message());
   const auto existing = LogSegments(dir_);
   if (!existing.empty()) {
-    next_segment_ = std::stoull(fs::path(existing.back()).filename().string().substr(8)) + 1;
+    next_segment_ = SegmentNumber(existing.back()) + 1;
   }
   if (Status s = OpenNextSegment(); !s.ok()) throw std::runtime_error(s.message());
 }
@@ -90,6 +103,11 @@ Status ExperienceLogWriter::Append(const msg::Sequence& sequence) {
   ++records_;
   if (segment_size_ >= segment_bytes_) return OpenNextSegment();
   return Status::Ok();
+}
+
+Status ExperienceLogWriter::StartNewSegment(uint64_t* number) {
+  *number = next_segment_;
+  return OpenNextSegment();
 }
 
 Status ExperienceLogWriter::Flush() {
@@ -162,9 +180,10 @@ bool ReadSegment(const std::string& segment, const std::string& data,
 }  // namespace
 
 Status ReadExperienceLog(const std::string& dir, const std::function<bool(msg::Sequence&&)>& on_record,
-                         LogReadReport* report) {
+                         LogReadReport* report, uint64_t first_segment) {
   if (!fs::is_directory(dir)) return Status::NotFound("experience log " + dir + " not found");
   for (const std::string& segment : LogSegments(dir)) {
+    if (SegmentNumber(segment) < first_segment) continue;
     std::ifstream in(segment, std::ios::binary);
     std::ostringstream buffer;
     buffer << in.rdbuf();

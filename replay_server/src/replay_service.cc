@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/deadline.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 
@@ -38,6 +41,23 @@ std::string LatestCheckpoint(const std::string& dir) { return NewestCheckpoint(d
 std::string RestoreNewestCheckpoint(const std::string& dir, Table* table, Status* refused) {
   return LoadNewestCheckpoint(dir, kCheckpointMarker, [&](const std::string& path) { return table->Restore(path); },
                               refused);
+}
+
+std::optional<uint64_t> LogFrom(const std::string& checkpoint) {
+  std::ifstream in(checkpoint + "/" + kLogFromFile);
+  uint64_t segment = 0;
+  if (!(in >> segment)) return std::nullopt;
+  return segment;
+}
+
+Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir, Table* table,
+                      LogReadReport* report) {
+  const auto from = LogFrom(checkpoint);
+  if (!from) return Status::NotFound(checkpoint + " does not say where the experience log was (" + kLogFromFile + ")");
+  return ReadExperienceLog(log_dir, [&](msg::Sequence&& sequence) {
+    if (ValidateSequence(sequence).empty()) table->Preload(std::move(sequence));
+    return true;
+  }, report, *from);
 }
 
 ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table,
@@ -83,15 +103,24 @@ void ReplayService::IngestLoop() {
   msg::Sequence sequence;
   while (!stop_.stopped()) {
     if (!experience_.Take(100ms, &sequence).ok()) continue;
-    if (log_) {
-      if (Status s = log_->Append(sequence); !s.ok()) spdlog::error("{}", s.ToString());
-    }
+    // Logged after its insertion: a record in a segment before a
+    // checkpoint's LOG_FROM is in that checkpoint.
+    std::optional<msg::Sequence> logged;
+    if (log_) logged = sequence;
     // Waits here while the rate limiter holds inserts back (back-pressure).
+    bool inserted = false;
     while (!stop_.stopped()) {
       // An insert that times out leaves `sequence` untouched for the retry.
       const Status s = table_->Insert(std::move(sequence), 100ms);
-      if (s.ok()) break;
+      if (s.ok()) {
+        inserted = true;
+        break;
+      }
       if (s.code() != StatusCode::kTimeout) return;  // closed
+    }
+    if (inserted && logged) {
+      std::lock_guard<std::mutex> lock(log_mu_);
+      if (Status s = log_->Append(*logged); !s.ok()) spdlog::error("{}", s.ToString());
     }
   }
 }
@@ -184,9 +213,26 @@ Status ReplayService::CheckpointNow() {
   std::error_code ec;
   fs::create_directories(config_.checkpoint_dir, ec);
   const std::string path = config_.checkpoint_dir + "/checkpoint-" + std::to_string(checkpoints_written_ + 1);
+  // Every record in a segment before `log_from` was inserted before the
+  // snapshot below; a record after it may have been too (it then comes
+  // back twice on a restore: at most the few inserted in between).
+  uint64_t log_from = 0;
+  if (log_) {
+    std::lock_guard<std::mutex> lock(log_mu_);
+    if (Status s = log_->StartNewSegment(&log_from); !s.ok()) return s;
+  }
   if (Status s = table_->Checkpoint(path); !s.ok()) return s;
+  if (log_) {
+    // Not part of the checkpoint's own atomic write: a checkpoint without
+    // it restores without the log (and says so).
+    if (Status s = WriteFileDurably(path + "/" + kLogFromFile, std::to_string(log_from) + "\n"); !s.ok()) return s;
+  }
   ++checkpoints_written_;
   PruneCheckpoints(config_.checkpoint_dir, kCheckpointMarker, static_cast<size_t>(config_.keep_checkpoints));
+  if (log_ && config_.log_prune) {
+    const auto kept = CompleteCheckpoints(config_.checkpoint_dir, kCheckpointMarker);
+    if (const auto oldest = LogFrom(kept.front().second)) RemoveSegmentsBefore(config_.log_dir, *oldest);
+  }
   spdlog::info("replay checkpoint {} ({} items)", path, table_->stats().items);
   return Status::Ok();
 }

@@ -32,6 +32,7 @@ class ReplayApp : public Application {
       const std::string latest = RestoreNewestCheckpoint(dir, &table_, &refused);
       if (!latest.empty()) {
         spdlog::info("restored {} items from {}", table_.stats().items, latest);
+        if (!config.replay.log_dir.empty()) ReplayLog(latest, config.replay.log_dir);
       } else if (refused.ok()) {
         spdlog::warn("--restore: no complete checkpoint in '{}', starting empty", dir);
       } else {
@@ -69,6 +70,19 @@ class ReplayApp : public Application {
   void stop() override { stop_.Stop(); }
 
  private:
+  // What arrived after the checkpoint, from the experience log.
+  void ReplayLog(const std::string& checkpoint, const std::string& log_dir) {
+    LogReadReport report;
+    if (Status s = ReplayLogAfter(checkpoint, log_dir, &table_, &report); !s.ok()) {
+      spdlog::warn("--restore: the experience after the checkpoint is not replayed: {}", s.ToString());
+      return;
+    }
+    for (const auto& p : report.problems) spdlog::warn("--restore: experience log: {}", p);
+    table_.BalanceRateLimiter();
+    spdlog::info("replayed {} sequences logged after {} ({} corrupt, {} torn); {} items", report.records, checkpoint,
+                 report.corrupt, report.torn, table_.stats().items);
+  }
+
   Table table_;
   std::shared_ptr<DdsParticipant> participant_;
   std::unique_ptr<ReplayService> service_;

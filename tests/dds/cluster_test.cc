@@ -65,6 +65,51 @@ double LastMetric(const std::string& metrics_path, const std::string& name) {
   return value;
 }
 
+// Status heartbeats of a cluster's processes, heard over UDP only (so that
+// any file in /dev/shm is the cluster's): the newest of each instance and of
+// each role.
+class StatusWatcher {
+ public:
+  explicit StatusWatcher(int domain)
+      : participant_(std::make_shared<DdsParticipant>(UdpOnly(domain), "cluster-test")),
+        status_(participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); },
+                256) {}
+
+  // Takes heartbeats until `done()` holds; false on timeout.
+  template <typename Done>
+  bool Await(Done&& done, std::chrono::seconds timeout) {
+    return PollUntil([&] {
+      msg::ProcessStatus s;
+      while (status_.Take(0ms, &s).ok()) {
+        by_instance_[s.instance()] = s;
+        by_role_[s.role()] = s;
+      }
+      return done();
+    }, timeout);
+  }
+  double Counter(const std::string& instance, const std::string& name) const { return Find(by_instance_, instance, name); }
+  double RoleCounter(const std::string& role, const std::string& name) const { return Find(by_role_, role, name); }
+  const std::map<std::string, msg::ProcessStatus>& by_instance() const { return by_instance_; }
+  const std::map<std::string, msg::ProcessStatus>& by_role() const { return by_role_; }
+
+ private:
+  static TransportConfig UdpOnly(int domain) {
+    TransportConfig transport;
+    transport.domain_id = domain;
+    transport.shared_memory = false;
+    return transport;
+  }
+  static double Find(const std::map<std::string, msg::ProcessStatus>& statuses, const std::string& key,
+                     const std::string& name) {
+    auto it = statuses.find(key);
+    return it == statuses.end() ? -1.0 : CounterValue(it->second, name, -1);
+  }
+
+  std::shared_ptr<DdsParticipant> participant_;
+  TopicReader<msg::ProcessStatus> status_;
+  std::map<std::string, msg::ProcessStatus> by_instance_, by_role_;
+};
+
 class ClusterTest : public TrackGymTest {};
 
 TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
@@ -74,28 +119,12 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kCluster);
   const auto shm_before = launcher::FastDdsShmFiles();
 
-  // This test listens over UDP only, so that any file in /dev/shm is the cluster's.
-  TransportConfig transport;
-  transport.domain_id = domains::kCluster;
-  transport.shared_memory = false;
-  auto participant = std::make_shared<DdsParticipant>(transport, "cluster-test");
-  TopicReader<msg::ProcessStatus> status(participant, topics::kStatus,
-                                         [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
-
+  StatusWatcher status(domains::kCluster);
   auto train = Launch("train --config " + config + " " + domain + " --actors 2 --duration 240s --run-dir " + run,
                       tmp.path() + "/train.out");
-  std::map<std::string, msg::ProcessStatus> latest;
-  auto await = [&](auto&& done, std::chrono::seconds timeout) {
-    return PollUntil([&] {
-      msg::ProcessStatus s;
-      while (status.Take(0ms, &s).ok()) latest[s.instance()] = s;
-      return done();
-    }, timeout);
-  };
-  auto counter = [&](const std::string& instance, const std::string& name) {
-    auto it = latest.find(instance);
-    return it == latest.end() ? -1.0 : CounterValue(it->second, name, -1);
-  };
+  const auto& latest = status.by_instance();
+  auto await = [&](auto&& done, std::chrono::seconds timeout) { return status.Await(done, timeout); };
+  auto counter = [&](const std::string& instance, const std::string& name) { return status.Counter(instance, name); };
 
   // Sequences flow into the replay server, the learner trains, new weights
   // reach both actors, priorities come back.
@@ -192,6 +221,74 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string best_table = ReadTextFile(tmp.path() + "/eval_best.out");
   EXPECT_EQ(*best_code, 0) << best_table;
   EXPECT_NE(best_table.find("checkpoint " + run + "/best/checkpoint-"), std::string::npos) << best_table;
+}
+
+// SIGKILL the learner, then the replay server: the launcher restarts each
+// from its newest checkpoint while the actor keeps going, and training goes on.
+TEST_F(ClusterTest, AKilledLearnerOrReplayServerIsRestartedFromItsCheckpointAndTrainingGoesOn) {
+  TempDir tmp;
+  const std::string run = tmp.path() + "/run";
+  const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+  const auto shm_before = launcher::FastDdsShmFiles();
+  StatusWatcher status(domains::kServerKills);
+  auto train = Launch("train --config " + config + " --set transport.domain_id=" +
+                          std::to_string(domains::kServerKills) +
+                          " --set training.checkpoint_period_s=4 --set replay.checkpoint_period_s=4"
+                          " --set training.evaluation.episodes=0 --actors 1 --duration 300s --run-dir " + run,
+                      tmp.path() + "/train.out");
+  const auto& by_role = status.by_role();
+  auto await = [&](auto&& done, std::chrono::seconds timeout) { return status.Await(done, timeout); };
+  auto counter = [&](const std::string& role, const std::string& name) { return status.RoleCounter(role, name); };
+  auto from = [&](const std::string& role, pid_t pid) {
+    return by_role.count(role) && static_cast<pid_t>(by_role.at(role).pid()) == pid;
+  };
+  const auto train_out = [&] { return ReadTextFile(tmp.path() + "/train.out"); };
+
+  // Training, with a learner and a replay checkpoint on disk.
+  ASSERT_TRUE(await([&] {
+    return counter("learner", "updates") >= 10 && !CompleteCheckpoints(run + "/checkpoints", "MANIFEST").empty() &&
+           !CompleteCheckpoints(run + "/replay_checkpoints", "DONE").empty();
+  }, 150s)) << train_out();
+
+  // The learner: restarted with --resume, it continues from its checkpoint.
+  const pid_t learner = ReadProcesses(run + "/processes").at("learner");
+  ASSERT_EQ(::kill(learner, SIGKILL), 0);
+  const double checkpointed = static_cast<double>(CompleteCheckpoints(run + "/checkpoints", "MANIFEST").back().first);
+  ASSERT_TRUE(await([&] {
+    const auto now = ReadProcesses(run + "/processes");
+    return now.count("learner") && now.at("learner") != learner && from("learner", now.at("learner")) &&
+           counter("learner", "updates") > checkpointed + 5;
+  }, 120s)) << train_out();
+  EXPECT_NE(ReadTextFile(run + "/logs/learner.log").find("resumed from " + run + "/checkpoints/checkpoint-"),
+            std::string::npos);
+
+  // The replay server: restarted with --restore, the actor's experience and
+  // the learner's requests find it again.
+  const pid_t replay = ReadProcesses(run + "/processes").at("replay");
+  ASSERT_EQ(::kill(replay, SIGKILL), 0);
+  const double updates_at_kill = counter("learner", "updates");
+  ASSERT_TRUE(await([&] {
+    const auto now = ReadProcesses(run + "/processes");
+    return now.count("replay") && now.at("replay") != replay && from("replay", now.at("replay"));
+  }, 60s)) << train_out();
+  const double inserts_at_restart = counter("replay", "inserts");
+  ASSERT_TRUE(await([&] {
+    return counter("replay", "inserts") > inserts_at_restart && counter("learner", "updates") > updates_at_kill + 5;
+  }, 120s)) << train_out();
+  const std::string replay_log = ReadTextFile(run + "/logs/replay.log");
+  EXPECT_NE(replay_log.find("restored"), std::string::npos) << replay_log;
+  EXPECT_NE(replay_log.find("sequences logged after " + run + "/replay_checkpoints/checkpoint-"), std::string::npos)
+      << replay_log;
+
+  train->Signal(SIGINT);
+  const auto code = train->Wait(180s);
+  ASSERT_TRUE(code.has_value());
+  const std::string out = train_out();
+  EXPECT_EQ(*code, 0) << out;
+  EXPECT_NE(out.find("learner exited with code 137; restarting it"), std::string::npos) << out;
+  EXPECT_NE(out.find("replay exited with code 137; restarting it"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 learner, 1 replay restarts"), std::string::npos) << out;
+  EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -61,15 +61,17 @@ std::vector<std::string> ReplayArgs(const std::string& dir, bool restore,
 // sequences by one dds_peer actor, and a reader of its status heartbeats.
 struct FedReplayServer {
   FedReplayServer(const std::string& dir, int domain, const std::string& checkpoint_period, const char* seed,
-                  int count)
-      : replay(WithDomain(ReplayArgs(dir, false, checkpoint_period), domain)),
+                  int count, bool restore = false, const std::vector<std::string>& more_args = {})
+      : replay(WithDomain(ReplayArgs(dir, restore, checkpoint_period), domain, more_args)),
         actor({DDS_PEER_PATH, "publish", "--domain", std::to_string(domain), "--kind", "sequence", "--seed", seed,
                "--count", std::to_string(count)}),
         participant(std::make_shared<DdsParticipant>(Transport(domain), "observer")),
         status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate) {}
 
-  static std::vector<std::string> WithDomain(std::vector<std::string> args, int domain) {
+  static std::vector<std::string> WithDomain(std::vector<std::string> args, int domain,
+                                             const std::vector<std::string>& more_args) {
     args[2] = "transport.domain_id=" + std::to_string(domain);
+    args.insert(args.end(), more_args.begin(), more_args.end());
     return args;
   }
   static TransportConfig Transport(int domain) {
@@ -188,6 +190,54 @@ TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
   replay::Table restored(replay::TableConfig{});
   ASSERT_TRUE(restored.Restore(replay::LatestCheckpoint(dir.path())).ok());
   EXPECT_EQ(restored.stats().items, 20u);
+  for (int port = 7400 + 250 * domain; port < 7400 + 250 * (domain + 1); ++port) {
+    std::error_code ec;
+    std::filesystem::remove("/dev/shm/fastrtps_port" + std::to_string(port), ec);
+    std::filesystem::remove("/dev/shm/sem.fastrtps_port" + std::to_string(port) + "_mutex", ec);
+  }
+}
+
+// With the experience log, a kill -9 loses nothing inserted: a restore
+// takes the newest checkpoint and replays what was logged after it.
+TEST_F(ReplayServiceTest, ARestoreReplaysTheExperienceLoggedAfterTheCheckpoint) {
+  ExpectLogContaining("[RTPS_TRANSPORT_SHM]");  // the killed server's ports
+  TempDir dir;
+  const int domain = domains::kLogTail;
+  const std::vector<std::string> prune{"--set", "replay.log_prune=true"};
+  msg::ProcessStatus last;
+  {
+    // 20 sequences, then a clean stop: a checkpoint that holds all of them.
+    FedReplayServer first(dir.path(), domain, "600", "1", 20, false, prune);
+    ASSERT_TRUE(AwaitStatus(first.status, [](const auto& s) { return Counter(s, "inserts") == 20; }, 60s, &last));
+    EXPECT_EQ(first.actor.Wait(30s), 0);
+    first.replay.Signal(SIGTERM);
+    ASSERT_EQ(first.replay.Wait(30s), 0);
+  }
+  const std::string checkpoint = replay::LatestCheckpoint(dir.path());
+  const auto log_from = replay::LogFrom(checkpoint);
+  ASSERT_TRUE(log_from.has_value());
+  for (const auto& segment : replay::LogSegments(dir.path() + "/log")) {
+    EXPECT_GE(replay::SegmentNumber(segment), *log_from) << segment << ": held by the checkpoint, pruned";
+  }
+  {
+    // Restored, 15 more, then SIGKILL long before the next checkpoint.
+    FedReplayServer second(dir.path(), domain, "600", "2", 15, true, prune);
+    ASSERT_TRUE(AwaitStatus(second.status, [](const auto& s) { return Counter(s, "items") == 35; }, 60s, &last));
+    EXPECT_EQ(second.actor.Wait(30s), 0);
+    second.replay.Signal(SIGKILL);
+    ASSERT_EQ(second.replay.Wait(10s), 128 + SIGKILL);
+    EXPECT_EQ(std::system("fastdds shm clean > /dev/null 2>&1"), 0);
+  }
+  EXPECT_EQ(replay::LatestCheckpoint(dir.path()), checkpoint) << "no checkpoint after the 15";
+  ChildProcess third(FedReplayServer::WithDomain(ReplayArgs(dir.path(), true), domain, prune));
+  TransportConfig transport;
+  transport.domain_id = domain;
+  auto participant = std::make_shared<DdsParticipant>(transport, "observer");
+  TopicReader<msg::ProcessStatus> status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate);
+  ASSERT_TRUE(AwaitStatus(status, [](const auto& s) { return Counter(s, "items") >= 0; }, 60s, &last));
+  EXPECT_EQ(Counter(last, "items"), 35) << "20 from the checkpoint, 15 from the log";
+  third.Signal(SIGINT);
+  EXPECT_EQ(third.Wait(30s), 0);
   for (int port = 7400 + 250 * domain; port < 7400 + 250 * (domain + 1); ++port) {
     std::error_code ec;
     std::filesystem::remove("/dev/shm/fastrtps_port" + std::to_string(port), ec);

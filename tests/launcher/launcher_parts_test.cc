@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -28,8 +29,8 @@ bool Alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 TEST(ProcessSupervisorTest, RestartsAChildMarkedRestartAfterItIsKilled) {
   TempDir dir;
   ProcessSupervisor supervisor(50ms);
-  supervisor.Start({"sleeper", {"/bin/sleep", "30"}, dir.path() + "/sleeper.log", true});
-  supervisor.Start({"once", {"/bin/sh", "-c", "exit 3"}, dir.path() + "/once.log", false});
+  supervisor.Start({"sleeper", {"/bin/sleep", "30"}, dir.path() + "/sleeper.log", RestartPolicy::kAlways, {}});
+  supervisor.Start({"once", {"/bin/sh", "-c", "exit 3"}, dir.path() + "/once.log", RestartPolicy::kNever, {}});
   const pid_t first = supervisor.pid("sleeper");
   ASSERT_GT(first, 0);
   ::kill(first, SIGKILL);
@@ -52,12 +53,41 @@ TEST(ProcessSupervisorTest, RestartsAChildMarkedRestartAfterItIsKilled) {
   EXPECT_NE(supervisor.Table().find("sleeper " + std::to_string(supervisor.pid("sleeper"))), std::string::npos);
 }
 
+// A server killed is restarted with its restart arguments (e.g. --resume);
+// one that finished its work (exit 0) is not.
+TEST(ProcessSupervisorTest, OnFailureRestartsWithTheRestartArgumentsButNotAfterExitZero) {
+  TempDir dir;
+  ProcessSupervisor supervisor(50ms);
+  const std::string marker = dir.path() + "/resumed";
+  supervisor.Start({"learner", {"/bin/sleep", "30"}, dir.path() + "/learner.log", RestartPolicy::kOnFailure,
+                    {"/bin/sh", "-c", "touch " + marker + "; exec sleep 30"}});
+  supervisor.Start({"replay", {"/bin/sh", "-c", "exit 0"}, dir.path() + "/replay.log", RestartPolicy::kOnFailure, {}});
+  supervisor.Start({"actor-0", {"/bin/sh", "-c", "exit 0"}, dir.path() + "/a0.log", RestartPolicy::kAlways, {}});
+  const pid_t first = supervisor.pid("learner");
+  ASSERT_GT(first, 0);
+  ::kill(first, SIGKILL);
+  std::map<std::string, ChildExit> exits;
+  ASSERT_TRUE(PollUntil([&] {
+    for (auto& e : supervisor.Poll()) exits.emplace(e.name, e);
+    return std::filesystem::exists(marker) && exits.size() == 3 && supervisor.RestartsByRole().count("actor");
+  }, 5s));
+  EXPECT_TRUE(exits.at("learner").restarted);
+  EXPECT_EQ(exits.at("learner").code, 128 + SIGKILL);
+  EXPECT_FALSE(exits.at("replay").restarted) << "exit 0: its work is done";
+  EXPECT_TRUE(exits.at("actor-0").restarted);
+  EXPECT_TRUE(supervisor.running("learner"));
+  EXPECT_FALSE(supervisor.running("replay"));
+  EXPECT_EQ(supervisor.RestartsByRole().at("learner"), 1);
+  EXPECT_EQ(supervisor.RestartsByRole().count("replay"), 0u);
+  supervisor.Stop({"learner", "actor-0"}, 1s);
+}
+
 TEST(ProcessSupervisorTest, StopSendsSigtermAndKillsWhatIgnoresItAfterTheTimeout) {
   TempDir dir;
   ProcessSupervisor supervisor;
-  supervisor.Start({"polite", {"/bin/sleep", "30"}, dir.path() + "/polite.log", true});
+  supervisor.Start({"polite", {"/bin/sleep", "30"}, dir.path() + "/polite.log", RestartPolicy::kAlways, {}});
   supervisor.Start({"stubborn", {"/bin/sh", "-c", "trap '' TERM; echo ready; sleep 30 & wait"},
-                    dir.path() + "/stubborn.log", false});
+                    dir.path() + "/stubborn.log", RestartPolicy::kNever, {}});
   const pid_t polite = supervisor.pid("polite"), stubborn = supervisor.pid("stubborn");
   ASSERT_TRUE(PollUntil([&] {
     std::ifstream log(dir.path() + "/stubborn.log");

@@ -17,4 +17,6 @@ inline constexpr int kCluster = 170;
 inline constexpr int kNetns = 171;
 inline constexpr int kExperiment = 172;
 inline constexpr int kSignalBurst = 173;
+inline constexpr int kServerKills = 174;
+inline constexpr int kLogTail = 175;
 }  // namespace trackgym::testing::domains

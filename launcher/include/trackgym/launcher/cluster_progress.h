@@ -31,8 +31,8 @@ class ClusterProgress {
  public:
   void Observe(const msg::ProcessStatus& status, double now_s);
   ClusterTotals Totals(double now_s) const;
-  // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ..."
-  std::string Line(double elapsed_s, double duration_s, int restarts, double now_s) const;
+  // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ...  restarts 1 (actor 1)"
+  std::string Line(double elapsed_s, double duration_s, const std::string& restarts, double now_s) const;
 
  private:
   struct Entry {

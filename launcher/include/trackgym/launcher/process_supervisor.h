@@ -5,21 +5,29 @@
 // launcher dies, and writes stdout and stderr to its log file (appended).
 //
 // Called from one thread. Poll() reaps children without blocking and
-// restarts those marked `restart` that died, after `restart_delay`.
+// restarts, after `restart_delay`, those whose RestartPolicy says so.
 
 #include <sys/types.h>
 
 #include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace trackgym::launcher {
 
+enum class RestartPolicy {
+  kNever,      // its exit is reported, nothing more
+  kAlways,     // restarted however it exits (actors)
+  kOnFailure,  // restarted unless it exited with code 0 (servers that can finish their work)
+};
+
 struct ChildSpec {
-  std::string name;               // "replay", "learner", "actor-0", ...
+  std::string name;               // "replay", "learner", "actor-0", ...: the role, then "-" and an index
   std::vector<std::string> argv;  // argv[0]: path of the executable
   std::string log_file;
-  bool restart = false;           // restart when it dies (actors)
+  RestartPolicy restart = RestartPolicy::kNever;
+  std::vector<std::string> restart_argv;  // argv of every restart (e.g. with --resume); empty: argv
 };
 
 struct ChildExit {
@@ -46,6 +54,8 @@ class ProcessSupervisor {
   bool running(const std::string& name) const;
   pid_t pid(const std::string& name) const;  // -1 when not running
   int restarts() const { return restarts_; }
+  // Restarts by role: the name up to its first '-' ("actor-1" → "actor").
+  std::map<std::string, int> RestartsByRole() const;
   // "name pid" per running child, one per line (written into the run directory).
   std::string Table() const;
 
@@ -55,8 +65,9 @@ class ProcessSupervisor {
     pid_t pid = -1;
     std::chrono::steady_clock::time_point restart_at{};
     bool awaiting_restart = false;
+    int restarts = 0;
   };
-  pid_t Spawn(const ChildSpec& spec);
+  pid_t Spawn(const ChildSpec& spec, const std::vector<std::string>& argv);
   Child* Find(const std::string& name);
   const Child* Find(const std::string& name) const;
 

@@ -36,6 +36,10 @@ class ExperienceLogWriter {
   // of the process; fsync on Flush or segment change).
   Status Append(const msg::Sequence& sequence);
   Status Flush();
+  // Closes the current segment (flushed and fsynced) and opens the next,
+  // whose number it stores in `*number`: every record appended from now on
+  // is in that segment or a later one.
+  Status StartNewSegment(uint64_t* number);
   uint64_t records() const { return records_; }
 
  private:
@@ -57,12 +61,19 @@ struct LogReadReport {
   std::vector<std::string> problems;  // one line each: segment, offset, what
 };
 
-// Calls `on_record` for every good record of every segment in `dir`, in
-// order; stops early when it returns false. Missing dir: kNotFound.
+// Calls `on_record` for every good record of every segment in `dir` numbered
+// `first_segment` or later, in order; stops early when it returns false.
+// Missing dir: kNotFound.
 Status ReadExperienceLog(const std::string& dir, const std::function<bool(msg::Sequence&&)>& on_record,
-                         LogReadReport* report);
+                         LogReadReport* report, uint64_t first_segment = 0);
 
 // The segment files of `dir`, in order.
 std::vector<std::string> LogSegments(const std::string& dir);
+
+// The number of a segment file ("segment-000042.log" → 42).
+uint64_t SegmentNumber(const std::string& path);
+
+// Deletes the segments of `dir` numbered below `first_kept`; returns how many.
+int RemoveSegmentsBefore(const std::string& dir, uint64_t first_kept);
 
 }  // namespace trackgym::replay

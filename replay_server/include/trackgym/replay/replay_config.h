@@ -1,6 +1,8 @@
 #pragma once
 // ReplayConfig: the `replay` section of a run's YAML file.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "trackgym/common/status.h"
@@ -9,6 +11,7 @@
 namespace trackgym::replay {
 
 class Table;
+struct LogReadReport;
 
 struct ReplayConfig {
   TableConfig table;
@@ -19,6 +22,9 @@ struct ReplayConfig {
   int max_credits_per_learner = 8;  // batches prepared ahead per learner
   std::string log_dir;              // experience log of every inserted sequence; empty: off
   int log_segment_mb = 256;
+  // Delete the log segments that every kept checkpoint already holds: the log
+  // then only bridges the newest checkpoints to now (trackgym train's default).
+  bool log_prune = false;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("table", &table);
@@ -29,6 +35,7 @@ struct ReplayConfig {
     a->Visit("max_credits_per_learner", &max_credits_per_learner);
     a->Visit("log_dir", &log_dir);
     a->Visit("log_segment_mb", &log_segment_mb);
+    a->Visit("log_prune", &log_prune);
   }
   void Validate() const;
 };
@@ -40,5 +47,17 @@ std::string LatestCheckpoint(const std::string& dir);
 // (with a warning naming it) any that does not; returns its path, or "" when
 // there is none (`*refused` ok) or none restores (`*refused` the last error).
 std::string RestoreNewestCheckpoint(const std::string& dir, Table* table, Status* refused);
+
+// In a replay checkpoint: the number of the first experience-log segment
+// written after it.
+inline constexpr char kLogFromFile[] = "LOG_FROM";
+
+// The checkpoint's LOG_FROM, or nullopt when it has none.
+std::optional<uint64_t> LogFrom(const std::string& checkpoint);
+
+// Preloads into `table` every valid sequence of `log_dir` logged after
+// `checkpoint` was taken. kNotFound when the checkpoint has no LOG_FROM or
+// there is no log.
+Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir, Table* table, LogReadReport* report);
 
 }  // namespace trackgym::replay

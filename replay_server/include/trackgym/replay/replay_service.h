@@ -8,13 +8,18 @@
 //  - priority updates are applied (keys evicted meanwhile are counted);
 //  - a status heartbeat (size, inserts/s, samples/s, rejections) is
 //    published every status period; checkpoints are written periodically;
-//  - with log_dir set, every valid sequence is appended to the experience log.
+//  - with log_dir set, every inserted sequence is appended to the experience
+//    log, after its insertion; each checkpoint starts a new log segment and
+//    records its number in the checkpoint (kLogFromFile), so that a restore
+//    can replay what arrived after it (RestoreNewestCheckpoint); with
+//    log_prune, segments every kept checkpoint holds are deleted.
 // Start() spawns its threads; Stop() wakes and joins them (thread-safe,
 // idempotent). Construction throws std::runtime_error when DDS refuses.
 
 #include <atomic>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,7 +41,8 @@ class ReplayService {
 
   void Start();
   void Stop();
-  // Writes a checkpoint now (if checkpoint_dir is set) and prunes old ones.
+  // Writes a checkpoint now (if checkpoint_dir is set) and prunes old ones
+  // (and, with log_prune, the log segments they all hold). Any thread.
   Status CheckpointNow();
 
  private:
@@ -54,7 +60,8 @@ class ReplayService {
   TopicReader<msg::PriorityUpdate> priorities_;
   TopicWriter<msg::SampleBatch> batches_;
   TopicWriter<msg::ProcessStatus> status_;
-  std::unique_ptr<ExperienceLogWriter> log_;  // written by the ingest thread only
+  std::mutex log_mu_;  // guards log_: appended by the ingest thread, a new segment at every checkpoint
+  std::unique_ptr<ExperienceLogWriter> log_;
   StopToken stop_;
   std::vector<std::thread> threads_;
   std::mutex checkpoint_mu_;
