@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "trackgym/common/durable_file.h"
@@ -59,13 +60,16 @@ std::string CsvCells(const std::optional<Spread>& s, int decimals) {
 // The per-episode mean over seeds of each seed's episode returns (an index
 // is averaged over the seeds that reached it), up to the stage's last episode
 // (actors finish a few more while a run stops).
+// Adds the seeds that had episodes to `*seeds_found`.
 std::vector<double> SeedMeanReturns(const ExperimentSpec& spec, const std::string& dir, const std::string& method,
-                                    const ExperimentStage& stage) {
+                                    const ExperimentStage& stage, std::set<uint64_t>* seeds_found) {
   std::vector<double> sum;
   std::vector<int> count;
   for (uint64_t seed : spec.seeds) {
     std::vector<EpisodeRow> rows;
     if (!ReadEpisodes(ExperimentRunDir(dir, method, seed, stage.name) + "/episodes.csv", &rows).ok()) continue;
+    if (rows.empty()) continue;
+    seeds_found->insert(seed);
     if (rows.size() > static_cast<size_t>(stage.max_episodes)) rows.resize(static_cast<size_t>(stage.max_episodes));
     if (rows.size() > sum.size()) {
       sum.resize(rows.size(), 0);
@@ -80,9 +84,11 @@ std::vector<double> SeedMeanReturns(const ExperimentSpec& spec, const std::strin
   return sum;
 }
 
-std::string SeedsLabel(const ExperimentSpec& spec) {
-  return spec.seeds.size() == 1 ? "seed " + std::to_string(spec.seeds.front())
-                                : "mean of " + std::to_string(spec.seeds.size()) + " seeds";
+// What a figure's curves average: the seeds that had data so far (a grid
+// cut short has fewer than the spec lists).
+std::string SeedsLabel(const std::set<uint64_t>& seeds) {
+  return seeds.size() == 1 ? "seed " + std::to_string(*seeds.begin())
+                           : "mean of " + std::to_string(seeds.size()) + " seeds";
 }
 
 }  // namespace
@@ -178,33 +184,33 @@ Status WriteExperimentTable(const ExperimentSpec& spec, const std::string& dir) 
 }
 
 Status WriteExperimentFigures(const ExperimentSpec& spec, const std::string& dir) {
-  const std::string label = SeedsLabel(spec);
+  const std::string average = std::to_string(spec.smoothing) + "-ep. average";
   std::vector<Curve> stages;
+  std::set<uint64_t> stage_seeds;
   const std::string& first = spec.methods.front().name;
   for (const ExperimentStage& stage : spec.stages) {
-    std::vector<double> returns = SeedMeanReturns(spec, dir, first, stage);
+    std::vector<double> returns = SeedMeanReturns(spec, dir, first, stage, &stage_seeds);
     if (returns.empty()) continue;
     stages.push_back({stage.name, returns, MovingAverage(returns, spec.smoothing)});
   }
   if (stages.empty()) return Status::Ok();
-  if (Status s = PlotRewardCurves(stages,
-                                  "Fig. 6: " + first + ", episode reward per stage (" + label + ", " +
-                                      std::to_string(spec.smoothing) + "-episode average)",
-                                  dir + "/figure6.png");
+  if (Status s = PlotRewardCurves(
+          stages, "Fig. 6: " + first + ", episode reward (" + SeedsLabel(stage_seeds) + ", " + average + ")",
+          dir + "/figure6.png");
       !s.ok()) {
     return s;
   }
   std::vector<Curve> methods;
+  std::set<uint64_t> method_seeds;
   const ExperimentStage& last = spec.stages.back();
   for (const ExperimentMethod& method : spec.methods) {
-    const std::vector<double> returns = SeedMeanReturns(spec, dir, method.name, last);
+    const std::vector<double> returns = SeedMeanReturns(spec, dir, method.name, last, &method_seeds);
     if (!returns.empty()) methods.push_back({method.name, {}, MovingAverage(returns, spec.smoothing)});
   }
   if (methods.empty()) return Status::Ok();
-  return PlotRewardCurves(methods,
-                          "Fig. 7: episode reward in stage " + last.name + " (" + label + ", " +
-                              std::to_string(spec.smoothing) + "-episode average)",
-                          dir + "/figure7.png");
+  return PlotRewardCurves(
+      methods, "Fig. 7: episode reward, " + last.name + " (" + SeedsLabel(method_seeds) + ", " + average + ")",
+      dir + "/figure7.png");
 }
 
 }  // namespace trackgym::launcher
