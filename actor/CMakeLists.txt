@@ -34,7 +34,8 @@ add_library(trackgym_actor STATIC
   src/frame_history.cc
   src/observation_encoder.cc
   src/run_seeds.cc
-  src/sequence_builder.cc)
+  src/sequence_builder.cc
+  src/weights_follower.cc)
 target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_actor_config trackgym_learning trackgym_config)
 trackgym_strict_warnings(trackgym_actor)

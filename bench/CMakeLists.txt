@@ -18,7 +18,8 @@ trackgym_strict_warnings(replay_table)
 
 add_executable(replay_ingest replay_ingest.cc)
 target_compile_definitions(replay_ingest PRIVATE
-  DDS_THROUGHPUT_PATH="$<TARGET_FILE:dds_throughput>" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>")
+  DDS_THROUGHPUT_PATH="$<TARGET_FILE:dds_throughput>" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
+  INGEST_MODEL_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/ingest_model.yaml")
 target_link_libraries(replay_ingest PRIVATE trackgym_test_support CLI11::CLI11)
 add_dependencies(replay_ingest dds_throughput trackgym-replay)
 trackgym_strict_warnings(replay_ingest)

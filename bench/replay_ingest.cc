@@ -51,7 +51,7 @@ double RawRate(int writers, int messages, bool zstd) {
 
 double ReplayRate(int writers, int messages, int64_t table_steps, bool zstd) {
   const int domain = 202;
-  ChildProcess replay({REPLAY_SERVER_PATH, "--set", "transport.domain_id=" + std::to_string(domain), "--set",
+  ChildProcess replay({REPLAY_SERVER_PATH, "--config", INGEST_MODEL_CONFIG, "--set", "transport.domain_id=" + std::to_string(domain), "--set",
                        "replay.table.error_buffer=1e12", "--set", "replay.status_period_s=0.05", "--set",
                        "replay.table.max_steps=" + std::to_string(table_steps), "--set", "logging.level=warn"});
   trackgym::TransportConfig transport;

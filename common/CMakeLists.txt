@@ -1,6 +1,7 @@
 # Shared code: status, config, logging, DDS transport, process skeleton.
 add_library(trackgym_common STATIC
   src/application.cc
+  src/cdr_layout.cc
   src/checkpoint_directory.cc
   src/checksum.cc
   src/config_error.cc
@@ -8,6 +9,7 @@ add_library(trackgym_common STATIC
   src/dds_participant.cc
   src/durable_file.cc
   src/frame_codec.cc
+  src/guarded_pub_sub_type.cc
   src/host_port.cc
   src/logging_config.cc
   src/memory_reuse.cc

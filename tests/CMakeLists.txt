@@ -13,6 +13,7 @@ trackgym_strict_warnings(trackgym_test_support)
 # Unit tests of common/ (no DDS traffic).
 add_executable(common_tests
   common/bounded_queue_test.cc
+  common/cdr_layout_test.cc
   common/config_test.cc
   common/deadline_test.cc
   common/durable_file_test.cc
@@ -74,11 +75,21 @@ add_executable(replay_service_tests dds/replay_service_test.cc)
 target_include_directories(replay_service_tests PRIVATE dds)
 target_compile_definitions(replay_service_tests PRIVATE
   DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
-  PLAY_PATH="$<TARGET_FILE:trackgym-play>")
+  PLAY_PATH="$<TARGET_FILE:trackgym-play>" TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(replay_service_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
 add_dependencies(replay_service_tests dds_peer trackgym-replay trackgym-play)
 trackgym_strict_warnings(replay_service_tests)
 gtest_discover_tests(replay_service_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Undecodable samples from a raw-CDR writer, into a reader and the replay server.
+add_executable(hostile_traffic_tests dds/hostile_traffic_test.cc)
+target_include_directories(hostile_traffic_tests PRIVATE dds)
+target_compile_definitions(hostile_traffic_tests PRIVATE REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
+  TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hostile_traffic_tests PRIVATE trackgym_test_support GTest::gtest_main)
+add_dependencies(hostile_traffic_tests trackgym-replay)
+trackgym_strict_warnings(hostile_traffic_tests)
+gtest_discover_tests(hostile_traffic_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Actor pieces: sequences, exploration, actor/learner input parity (no DDS).
 add_executable(actor_tests actor/actor_parts_test.cc actor/episode_runner_test.cc actor/sequence_builder_test.cc)

@@ -19,6 +19,7 @@
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/actor/epsilon_schedule.h"
 #include "trackgym/actor/run_seeds.h"
+#include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/memory_reuse.h"
@@ -78,7 +79,7 @@ class ActorApp : public Application {
     spdlog::info("{}: {} episodes, {} env steps in {:.1f} s ({:.1f} env steps/s), {} sequences ({:.1f} s publishing), "
                  "weights version {} ({} applied)",
                  instance_, episodes_, runner_.env_steps(), acting_s,
-                 static_cast<double>(runner_.env_steps()) / std::max(acting_s, 1e-9), sequences_, blocked_s_, weights_version_,
+                 static_cast<double>(runner_.env_steps()) / std::max(acting_s, 1e-9), sequences_, blocked_s_, followed_.version(),
                  weights_applied_);
     return 0;
   }
@@ -101,7 +102,8 @@ class ActorApp : public Application {
     msg::Weights w;
     if (weights_.Take(wait, &w).ok()) newest = std::move(w);
     while (weights_.Take(0ms, &w).ok()) newest = std::move(w);
-    if (!newest || newest->version() <= weights_version_) return false;
+    if (!newest || !followed_.IsNewer(newest->learner_incarnation(), newest->version())) return false;
+    const uint64_t incarnation = newest->learner_incarnation();
     const uint64_t version = newest->version();
     const uint64_t published_ns = newest->publish_time_ns();
     const uint64_t newest_step = newest->learner_step();
@@ -109,8 +111,11 @@ class ActorApp : public Application {
       spdlog::error("{}: refused weights version {}: {}", instance_, version, s.ToString());
       return false;
     }
-    weights_skipped_ += weights_version_ > 0 && version > weights_version_ + 1 ? 1 : 0;
-    weights_version_ = version;
+    if (followed_.IsAnotherLearner(incarnation)) {
+      spdlog::info("{}: weights version {} of a new learner replace version {} of the previous one", instance_,
+                   version, followed_.version());
+    }
+    weights_skipped_ += followed_.Applied(incarnation, version) ? 1 : 0;
     ++weights_applied_;
     weights_latency_ms_ = static_cast<double>(learner::SystemTimeNs() - published_ns) / 1e6;
     if (weights_applied_ == 1) {
@@ -157,7 +162,7 @@ class ActorApp : public Application {
     EpisodeHooks hooks;
     hooks.before_act = [this] {
       ApplyNewestWeights(0ms);
-      return weights_version_;
+      return followed_.version();
     };
     hooks.publish = [this](std::vector<msg::Sequence>&& sequences) { return Publish(std::move(sequences)); };
     hooks.keep_going = [this] {
@@ -184,7 +189,7 @@ class ActorApp : public Application {
     r.steps(static_cast<uint32_t>(step.info.step));
     r.success(success);
     r.termination(static_cast<uint8_t>(step.info.termination));
-    r.weights_version(weights_version_);
+    r.weights_version(followed_.version());
     r.curriculum_level(static_cast<uint32_t>(runner_.env().curriculum_level()));
     if (Status s = results_.Write(r, 1000ms); !s.ok()) spdlog::warn("{}: episode result: {}", instance_, s.ToString());
   }
@@ -201,7 +206,7 @@ class ActorApp : public Application {
                             {"episodes", static_cast<double>(episodes_)},
                             {"successes", static_cast<double>(successes_)},
                             {"sequences", static_cast<double>(sequences_)},
-                            {"weights_version", static_cast<double>(weights_version_)},
+                            {"weights_version", static_cast<double>(followed_.version())},
                             {"weights_applied", static_cast<double>(weights_applied_)},
                             {"weights_skipped", static_cast<double>(weights_skipped_)},
                             {"weights_latency_ms", weights_latency_ms_},
@@ -209,7 +214,9 @@ class ActorApp : public Application {
                             {"curriculum_level", static_cast<double>(level_)},
                             {"act_ms_per_step", 1000 * runner_.act_seconds() / steps},
                             {"env_ms_per_step", 1000 * runner_.env_seconds() / steps},
-                            {"blocked_s", blocked_s_}};
+                            {"blocked_s", blocked_s_},
+                            {"dropped_samples", static_cast<double>(weights_.counters().rejected +
+                                                                    curriculum_.counters().rejected)}};
     (void)status_.Write(MakeProcessStatus("actor", instance_, Seconds(now - start_), counters), 500ms);
   }
 
@@ -228,7 +235,7 @@ class ActorApp : public Application {
   StopToken stop_;
   int level_;
   uint64_t next_episode_id_;
-  uint64_t weights_version_ = 0;
+  WeightsFollower followed_;  // which weights are newer than the ones acted with
   uint64_t weights_applied_ = 0;
   uint64_t weights_skipped_ = 0;
   double weights_latency_ms_ = 0;

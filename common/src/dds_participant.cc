@@ -111,15 +111,21 @@ DdsParticipant::DdsParticipant(const TransportConfig& config, const std::string&
     throw std::runtime_error("cannot create DDS participant on domain " +
                              std::to_string(config.domain_id));
   }
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  dds::PublisherQos publisher_qos = dds::PUBLISHER_QOS_DEFAULT;
+  dds::SubscriberQos subscriber_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  if (const std::string partition = RunPartition(config.run_id); !partition.empty()) {
+    publisher_qos.partition().push_back(partition.c_str());
+    subscriber_qos.partition().push_back(partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(publisher_qos);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
     throw std::runtime_error("cannot create DDS publisher/subscriber");
   }
-  spdlog::debug("DDS participant '{}' on domain {} (profiles {})", name, config.domain_id,
-                profiles_file_);
+  spdlog::debug("DDS participant '{}' on domain {}, run '{}' (profiles {})", name, config.domain_id,
+                config.run_id, profiles_file_);
 }
 
 DdsParticipant::~DdsParticipant() {

@@ -26,10 +26,16 @@ namespace {
 //   write waits and nothing is lost (it warns every second while waiting);
 // - the SHM transport warns whenever it recycles a buffer in normal
 //   operation, whatever the segment size (Fast DDS issue #6206); reliable
-//   topics repair any real loss by retransmission.
+//   topics repair any real loss by retransmission;
+// - endpoints of another run (another DDS partition) do not match ours, and
+//   Fast DDS warns once per pair when it discovers them;
+// - deleting a reader still matched to a writer Fast DDS takes to be in
+//   this process unmatches them first, and says so.
 bool IsBenignFastDdsWarning(const std::string& message) {
   return message.find("Full WriterCache") != std::string::npos ||
-         message.find("Buffer is being invalidated") != std::string::npos;
+         message.find("Buffer is being invalidated") != std::string::npos ||
+         message.find("Different Partitions") != std::string::npos ||
+         message.find("Automatically unmatching on ~WriterProxy") != std::string::npos;
 }
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/wire_enums.h"
@@ -18,6 +19,25 @@ constexpr const char* kBadSchema = "bad schema version";
 template <typename Container>
 bool AllFinite(const Container& values) {
   return std::all_of(values.begin(), values.end(), [](auto v) { return std::isfinite(v); });
+}
+
+// A float is NaN or infinite when all its exponent bits are set.
+bool AllFiniteFloats(const std::vector<uint8_t>& blob) {
+  for (size_t i = 0; i + 4 <= blob.size(); i += 4) {
+    uint32_t bits;
+    std::memcpy(&bits, blob.data() + i, 4);
+    if ((bits & 0x7F800000u) == 0x7F800000u) return false;
+  }
+  return true;
+}
+
+bool AllFiniteHalves(const std::vector<uint8_t>& blob) {
+  for (size_t i = 0; i + 2 <= blob.size(); i += 2) {
+    uint16_t bits;
+    std::memcpy(&bits, blob.data() + i, 2);
+    if ((bits & 0x7C00u) == 0x7C00u) return false;
+  }
+  return true;
 }
 
 bool SameShape(const msg::Frame& a, const msg::Frame& b) {
@@ -105,14 +125,37 @@ std::string ValidateSequence(const msg::Sequence& s, const SequenceLimits& limit
   return "";
 }
 
+std::string CheckSequenceFitsModel(const msg::Sequence& s, const ModelContract& c) {
+  if (c.height == 0) return "";
+  const auto fits = [&](const msg::Frame& f) { return f.height() == c.height && f.width() == c.width; };
+  if (!std::all_of(s.depth_frames().begin(), s.depth_frames().end(), fits) ||
+      !std::all_of(s.rgb_frames().begin(), s.rgb_frames().end(), fits)) {
+    return "frame size not the model's";
+  }
+  if (c.rgb && s.rgb_frames().empty()) return "no rgb frames for an rgb model";
+  if (s.history_frames() != c.history_frames) return "history frames not the model's frame stack";
+  if (s.vector_dim() != c.vector_dim) return "vector_dim not the model's";
+  if (!s.lstm_h().empty() && s.lstm_h().size() != c.lstm_size) return "LSTM state size not the model's";
+  if (s.num_steps() > c.max_steps) return "more steps than the learner's sequence length";
+  for (auto a : s.actions()) {
+    if (a >= c.num_actions) return "action beyond the model's actions";
+  }
+  return "";
+}
+
 std::string ValidateWeights(const msg::Weights& w, uint64_t max_bytes) {
   if (w.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
   if (w.dtype() > kMaxBlobDtype) return "unknown blob dtype";
   if (w.blob().size() > max_bytes) return "weights blob too large";
-  const size_t element = static_cast<BlobDtype>(w.dtype()) == BlobDtype::kFloat16 ? 2 : 4;
-  if (w.blob().size() != w.num_elements() * element) return "blob length does not match num_elements";
+  const bool half = static_cast<BlobDtype>(w.dtype()) == BlobDtype::kFloat16;
+  const size_t element = half ? 2 : 4;
+  // Divided, not multiplied: a count whose product wraps around must not pass.
+  if (w.blob().size() % element != 0 || w.blob().size() / element != w.num_elements()) {
+    return "blob length does not match num_elements";
+  }
   if (w.architecture().empty()) return "missing architecture";
   if (Crc32(w.blob().data(), w.blob().size()) != w.checksum()) return "weights checksum mismatch";
+  if (!(half ? AllFiniteHalves(w.blob()) : AllFiniteFloats(w.blob()))) return "non-finite parameter";
   return "";
 }
 

@@ -1,5 +1,10 @@
 #include "trackgym/common/transport_config.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
+#include <random>
 #include <string>
 
 #include "trackgym/common/config_error.h"
@@ -24,6 +29,24 @@ void TransportConfig::Validate() const {
               std::to_string(udp_buffer_kb), "must be in [64, 1048576]");
   ConfigCheck(write_timeout_s > 0 && write_timeout_s <= 3600, "write_timeout_s",
               std::to_string(write_timeout_s), "must be in (0, 3600]");
+  // Partition names are patterns in DDS: '*' or '?' would match other runs.
+  const bool plain = std::all_of(run_id.begin(), run_id.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  });
+  ConfigCheck(plain && run_id.size() <= 64, "run_id", run_id,
+              "must be at most 64 letters, digits, '-' or '_'");
+}
+
+std::string RunPartition(const std::string& run_id) {
+  return run_id.empty() ? std::string() : "trackgym.run." + run_id;
+}
+
+std::string NewRunId() {
+  std::random_device device;
+  const uint64_t value = (uint64_t{device()} << 32) | device();
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(value));
+  return text;
 }
 
 }  // namespace trackgym

@@ -32,6 +32,20 @@ void TrackGymConfig::Validate() const {
               "must equal the environment's " + std::to_string(sim::kNumActions) + " actions");
 }
 
+ModelContract ModelContractOf(const TrackGymConfig& config) {
+  const learner::ModelConfig& m = config.model;
+  ModelContract c;
+  c.height = static_cast<uint32_t>(m.height);
+  c.width = static_cast<uint32_t>(m.width);
+  c.history_frames = static_cast<uint32_t>(m.frame_stack - 1);
+  c.rgb = m.use_rgb;
+  c.vector_dim = static_cast<uint32_t>(m.vector_dim);
+  c.lstm_size = static_cast<uint32_t>(m.lstm_size);
+  c.max_steps = static_cast<uint32_t>(config.actor.sequence_length);
+  c.num_actions = static_cast<uint32_t>(m.num_actions);
+  return c;
+}
+
 sim::EnvConfig EvaluationEnv(const TrackGymConfig& config) {
   sim::EnvConfig env = config.env;
   if (config.training.evaluation.level >= 0) env.curriculum.level = config.training.evaluation.level;

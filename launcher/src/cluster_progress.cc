@@ -20,6 +20,7 @@ ClusterTotals ClusterProgress::Totals(double now_s) const {
   bool first_actor = true;
   for (const auto& [instance, e] : latest_) {
     const msg::ProcessStatus& s = e.status;
+    t.dropped_samples += CounterValue(s, "dropped_samples");
     if (s.role() == "actor") {
       t.env_steps += CounterValue(s, "env_steps");
       if (now_s - e.received_s > kFreshS) continue;
@@ -68,7 +69,9 @@ std::string ClusterProgress::Line(double elapsed_s, double duration_s, const std
                 t.curriculum_level, t.env_steps_per_s, t.actors, t.updates_per_s, 100 * t.data_wait_fraction,
                 t.replay_items, t.weights_version,
                 t.actors > 0 ? std::max(0.0, t.weights_version - t.min_actor_weights_version) : 0.0, restarts.c_str());
-  return buf;
+  std::string line = buf;
+  if (t.dropped_samples > 0) line += "  dropped " + std::to_string(static_cast<long>(t.dropped_samples)) + " samples";
+  return line;
 }
 
 }  // namespace trackgym::launcher

@@ -173,6 +173,8 @@ class TrainApp : public Application {
     }
     fs::create_directories(run_dir_);
     if (Status s = RunDirectoryLock::Acquire(run_dir_, &lock_); !s.ok()) throw std::runtime_error(s.message());
+    // The run's identity scopes all its DDS traffic; config.yaml keeps it for --resume.
+    if (config_.transport.run_id.empty()) config_.transport.run_id = NewRunId();
     if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
     if (config_.replay.log_dir.empty()) {
       // A recovery log: a restarted replay server replays what arrived

@@ -20,6 +20,7 @@
 #include <torch/torch.h>
 
 #include <chrono>
+#include <random>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -191,6 +192,7 @@ class LearnerApp : public Application {
   void PublishWeights() {
     msg::Weights w = ToWeightsMessage(ExportWeights(learner_.online(), weights_dtype_), WeightsVersion(),
                                       static_cast<uint64_t>(learner_.updates()));
+    w.learner_incarnation(incarnation_);
     if (Status s = weights_.Write(w); !s.ok()) spdlog::warn("weights broadcast: {}", s.ToString());
     weights_version_ = w.version();
   }
@@ -304,7 +306,9 @@ class LearnerApp : public Application {
         {"level_success_rate", curriculum_.success_rate()},
         {"table_size", static_cast<double>(table_size_)},
         {"bad_batches", static_cast<double>(bad_batches_)},
-        {"rejected_batches", static_cast<double>(batches_.counters().rejected)}};
+        {"rejected_batches", static_cast<double>(batches_.counters().rejected)},
+        {"dropped_samples",
+         static_cast<double>(batches_.counters().rejected + results_.counters().rejected)}};
     (void)status_.Write(MakeProcessStatus("learner", "learner", Seconds(now - start_), counters), 500ms);
     metrics_ << "{\"time_s\":" << Seconds(now - start_);
     for (const auto& [name, value] : counters) metrics_ << ",\"" << name << "\":" << value;
@@ -369,6 +373,9 @@ class LearnerApp : public Application {
   std::deque<bool> recent_success_;
   uint64_t request_id_ = 0;
   uint64_t weights_version_ = 0;
+  // Versions restart from the checkpoint's update count after a restart:
+  // actors compare them only within one incarnation (this process).
+  const uint64_t incarnation_ = (uint64_t{std::random_device{}()} << 32) | std::random_device{}();
   uint64_t table_size_ = 0;
   uint64_t bad_batches_ = 0;
   int64_t episodes_ = 0;

@@ -61,11 +61,15 @@ Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir,
 }
 
 ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table,
-                             const ReplayConfig& config)
+                             const ReplayConfig& config, const ModelContract& model)
     : participant_(participant),
       table_(table),
       config_(config),
-      experience_(participant, topics::kExperience, [](const msg::Sequence& s) { return ValidateSequence(s); }),
+      experience_(participant, topics::kExperience,
+                  [model](const msg::Sequence& s) {
+                    std::string reason = ValidateSequence(s);
+                    return reason.empty() ? CheckSequenceFitsModel(s, model) : reason;
+                  }),
       requests_(participant, topics::kSampleRequests,
                 [](const msg::SampleRequest& r) { return ValidateSampleRequest(r); }),
       priorities_(participant, topics::kPriorityUpdates,
@@ -195,6 +199,7 @@ void ReplayService::PublishStatus(double uptime_s) {
   add("evicted", static_cast<double>(t.evicted));
   add("priority_updates", static_cast<double>(t.priority_updates));
   add("unknown_priority_keys", static_cast<double>(t.unknown_priority_keys));
+  add("clamped_priorities", static_cast<double>(t.clamped_priorities));
   add("batches_sent", static_cast<double>(batches_sent_.load()));
   add("checkpoints", static_cast<double>(checkpoints_written_));
   if (log_) add("logged", static_cast<double>(log_->records()));
@@ -203,6 +208,8 @@ void ReplayService::PublishStatus(double uptime_s) {
   for (const auto& [reason, count] : rejected.rejected_by_reason) add("rejected: " + reason, static_cast<double>(count));
   add("rejected_requests", static_cast<double>(requests_.counters().rejected));
   add("rejected_priority_updates", static_cast<double>(priorities_.counters().rejected));
+  add("dropped_samples", static_cast<double>(rejected.rejected + requests_.counters().rejected +
+                                             priorities_.counters().rejected));
   (void)status_.Write(MakeProcessStatus("replay", "replay-" + std::to_string(::getpid()), uptime_s, counters),
                       1000ms);
 }

@@ -61,6 +61,8 @@ void TableConfig::Validate() const {
   ConfigCheck(min_size_to_sample >= 1, "min_size_to_sample", std::to_string(min_size_to_sample), "must be >= 1");
   ConfigCheck(error_buffer >= 1, "error_buffer", std::to_string(error_buffer),
               "must be >= 1 (or sampling and inserting could both wait)");
+  ConfigCheck(std::isfinite(max_priority) && max_priority >= 1, "max_priority", std::to_string(max_priority),
+              "must be a finite number >= 1");
 }
 
 std::vector<double> ImportanceWeights(const std::vector<double>& probabilities, uint64_t table_size,
@@ -105,6 +107,14 @@ std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, std::vec
   return keys;
 }
 
+double Table::ClampPriorityLocked(double priority) {
+  if (priority > config_.max_priority) {
+    ++stats_.clamped_priorities;
+    return config_.max_priority;
+  }
+  return std::max(priority, kMinPriority);
+}
+
 uint64_t Table::InsertLocked(msg::Sequence&& sequence, double priority, uint64_t key) {
   Item item;
   uint64_t frame_bytes = 0;
@@ -113,7 +123,7 @@ uint64_t Table::InsertLocked(msg::Sequence&& sequence, double priority, uint64_t
   item.meta = std::move(sequence);
   item.meta.depth_frames().clear();
   item.meta.rgb_frames().clear();
-  item.priority = std::max(priority, kMinPriority);
+  item.priority = ClampPriorityLocked(priority);
   item.bytes = MetaBytes(item.meta);
   stats_.bytes += item.bytes + frame_bytes;
   stats_.steps += sequence.num_steps();
@@ -206,7 +216,7 @@ void Table::UpdatePriorities(const std::vector<uint64_t>& keys, const std::vecto
       ++stats_.unknown_priority_keys;
       continue;
     }
-    it->second.priority = std::max(priorities[i], kMinPriority);
+    it->second.priority = ClampPriorityLocked(priorities[i]);
     max_priority_ = std::max(max_priority_, it->second.priority);
     sampler_->Update(keys[i], it->second.priority);
     ++stats_.priority_updates;

@@ -51,7 +51,7 @@ class ReplayApp : public Application {
       spdlog::info("preloaded {} sequences from {} ({} corrupt, {} torn)", report.records, preload,
                    report.corrupt, report.torn);
     }
-    service_ = std::make_unique<ReplayService>(participant_, &table_, config.replay);
+    service_ = std::make_unique<ReplayService>(participant_, &table_, config.replay, ModelContractOf(config));
   }
 
   int run() override {

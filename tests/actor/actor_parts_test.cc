@@ -8,6 +8,7 @@
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/actor/sequence_builder.h"
+#include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/learner/batch_builder.h"
 
@@ -58,6 +59,30 @@ sim::Observation RandomObservation(int height, int width, uint32_t seed) {
   for (int i = 0; i < height * width * 3; ++i) o.camera.rgb.push_back(static_cast<uint8_t>(next() >> 24));
   for (auto& v : o.vector) v = static_cast<float>(next() % 1000) / 10.0f;
   return o;
+}
+
+TEST(WeightsFollowerTest, WithinOneLearnerOnlyAHigherVersionIsNewer) {
+  WeightsFollower follower;
+  EXPECT_TRUE(follower.IsNewer(7, 1));
+  EXPECT_FALSE(follower.Applied(7, 5));
+  EXPECT_FALSE(follower.IsNewer(7, 5));
+  EXPECT_FALSE(follower.IsNewer(7, 4));
+  EXPECT_TRUE(follower.IsNewer(7, 6));
+  EXPECT_TRUE(follower.Applied(7, 9)) << "versions 6 to 8 were skipped";
+  EXPECT_EQ(follower.version(), 9u);
+}
+
+// The restarted learner resumes from its checkpoint at a lower update count.
+TEST(WeightsFollowerTest, ARestartedLearnersLowerVersionsAreTakenUp) {
+  WeightsFollower follower;
+  EXPECT_FALSE(follower.IsAnotherLearner(7)) << "no learner before the first weights";
+  follower.Applied(7, 900);
+  EXPECT_FALSE(follower.IsAnotherLearner(7));
+  EXPECT_TRUE(follower.IsAnotherLearner(8));
+  EXPECT_TRUE(follower.IsNewer(8, 601));
+  EXPECT_FALSE(follower.Applied(8, 601)) << "a new learner skips nothing of its own";
+  EXPECT_FALSE(follower.IsNewer(8, 600));
+  EXPECT_TRUE(follower.IsNewer(8, 602));
 }
 
 TEST(ObservationEncoderTest, DepthIsQuantizedOverMaxDepthAndClipped) {

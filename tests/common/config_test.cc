@@ -189,6 +189,15 @@ TEST_F(ConfigTest, ValidateNamesKeyValueAndFile) {
   EXPECT_EQ(LoadError("transport:\n  shm_segment_mb: 0\n").key(), "transport.shm_segment_mb");
 }
 
+// A partition name with '*' would be a pattern matching every run.
+TEST_F(ConfigTest, ARunIdThatWouldMatchOtherRunsIsRefused) {
+  EXPECT_EQ(LoadError("transport:\n  run_id: \"run-*\"\n").key(), "transport.run_id");
+  EXPECT_EQ(LoadError("transport:\n  run_id: a?c\n").key(), "transport.run_id");
+  EXPECT_NE(NewRunId(), NewRunId());
+  EXPECT_EQ(RunPartition(""), "");
+  EXPECT_EQ(RunPartition("b7"), "trackgym.run.b7");
+}
+
 TEST_F(ConfigTest, TheNetworkMustFitTheEnvironment) {
   const ConfigError e = LoadError("env:\n  camera: {width: 256, height: 90}\n");
   EXPECT_EQ(e.key(), "model.height");

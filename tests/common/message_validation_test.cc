@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 
 #include "sample_messages.h"
+#include "trackgym/common/checksum.h"
+#include "trackgym/common/wire_enums.h"
 
 namespace trackgym {
 namespace {
@@ -17,6 +20,7 @@ using testing::MakeSampleBatch;
 using testing::MakeSampleRequest;
 using testing::MakeSequence;
 using testing::MakeWeights;
+using testing::SampleModelContract;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
@@ -98,6 +102,69 @@ TEST(WeightsValidation, ChecksumAndSizesAreVerified) {
   EXPECT_EQ(ValidateWeights(w), "bad schema version");
   w = MakeWeights(1, 2, 1000);
   EXPECT_EQ(ValidateWeights(w, 100), "weights blob too large");
+}
+
+// 2^62 float32 elements are 2^64 bytes: the product wraps to 0 bytes, an
+// empty blob, and the receiver would allocate 2^62 floats.
+TEST(WeightsValidation, AnElementCountWhoseByteSizeWrapsAroundIsRefused) {
+  msg::Weights w = MakeWeights(1, 2, 0);
+  ASSERT_EQ(ValidateWeights(w), "");
+  w.num_elements(uint64_t{1} << 62);
+  EXPECT_EQ(ValidateWeights(w), "blob length does not match num_elements");
+}
+
+msg::Weights WithFirstParameter(msg::Weights w, const void* bits, size_t size) {
+  std::memcpy(w.blob().data(), bits, size);
+  w.checksum(Crc32(w.blob().data(), w.blob().size()));  // a correct checksum over bad values
+  return w;
+}
+
+TEST(WeightsValidation, ANonFiniteParameterIsRefusedEvenWithACorrectChecksum) {
+  const float nan = kNaN;
+  const float infinity = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(ValidateWeights(WithFirstParameter(MakeWeights(1, 2, 10), &nan, 4)), "non-finite parameter");
+  EXPECT_EQ(ValidateWeights(WithFirstParameter(MakeWeights(1, 2, 10), &infinity, 4)), "non-finite parameter");
+  const float largest = std::numeric_limits<float>::max();
+  EXPECT_EQ(ValidateWeights(WithFirstParameter(MakeWeights(1, 2, 10), &largest, 4)), "");
+
+  msg::Weights half = MakeWeights(1, 2, 10);
+  half.dtype(static_cast<uint8_t>(BlobDtype::kFloat16));
+  half.blob().assign(40, 0);  // 20 zeros
+  half.num_elements(20);
+  const uint16_t half_infinity = 0x7C00, half_largest = 0x7BFF;
+  EXPECT_EQ(ValidateWeights(WithFirstParameter(half, &half_largest, 2)), "");
+  EXPECT_EQ(ValidateWeights(WithFirstParameter(half, &half_infinity, 2)), "non-finite parameter");
+}
+
+TEST(ModelContractTest, ASequenceForAnotherModelIsRefusedWithWhatDiffers) {
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1), SampleModelContract()), "");
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1), ModelContract{}), "") << "an empty contract checks nothing";
+  testing::SequenceShape shape;
+  shape.width = 20;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1, shape), SampleModelContract()), "frame size not the model's");
+  shape = {};
+  shape.rgb = false;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1, shape), SampleModelContract()), "no rgb frames for an rgb model");
+  ModelContract depth_only = SampleModelContract();
+  depth_only.rgb = false;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1, shape), depth_only), "");
+  ModelContract c = SampleModelContract();
+  c.history_frames = 2;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1), c), "history frames not the model's frame stack");
+  c = SampleModelContract();
+  c.vector_dim = 12;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1), c), "vector_dim not the model's");
+  c = SampleModelContract();
+  c.lstm_size = 32;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1), c), "LSTM state size not the model's");
+  c = SampleModelContract();
+  c.max_steps = 7;
+  EXPECT_EQ(CheckSequenceFitsModel(MakeSequence(1, 1), c), "more steps than the learner's sequence length");
+  c = SampleModelContract();
+  c.num_actions = 1;
+  msg::Sequence s = MakeSequence(1, 1);
+  s.actions()[0] = 3;
+  EXPECT_EQ(CheckSequenceFitsModel(s, c), "action beyond the model's actions");
 }
 
 TEST(SamplingValidation, RequestsBatchesAndPriorityUpdates) {

@@ -22,7 +22,9 @@
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/poll_until.h"
 #include "trackgym/common/process_status.h"
+#include "trackgym/common/config_loader.h"
 #include "trackgym/common/topic_reader.h"
+#include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/shm_janitor.h"
 
 namespace trackgym::testing {
@@ -70,8 +72,9 @@ double LastMetric(const std::string& metrics_path, const std::string& name) {
 // each role.
 class StatusWatcher {
  public:
-  explicit StatusWatcher(int domain)
-      : participant_(std::make_shared<DdsParticipant>(UdpOnly(domain), "cluster-test")),
+  // Heartbeats of the processes of run `run_id` (its DDS partition).
+  StatusWatcher(int domain, const std::string& run_id)
+      : participant_(std::make_shared<DdsParticipant>(UdpOnly(domain, run_id), "cluster-test")),
         status_(participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); },
                 256) {}
 
@@ -93,9 +96,10 @@ class StatusWatcher {
   const std::map<std::string, msg::ProcessStatus>& by_role() const { return by_role_; }
 
  private:
-  static TransportConfig UdpOnly(int domain) {
+  static TransportConfig UdpOnly(int domain, const std::string& run_id) {
     TransportConfig transport;
     transport.domain_id = domain;
+    transport.run_id = run_id;
     transport.shared_memory = false;
     return transport;
   }
@@ -110,6 +114,12 @@ class StatusWatcher {
   std::map<std::string, msg::ProcessStatus> by_instance_, by_role_;
 };
 
+// The identity `trackgym train` gave the run in `run` (its config.yaml).
+std::string RunIdOf(const std::string& run) {
+  if (!WaitForFile(run + "/config.yaml", 60s)) return "";
+  return LoadConfig<TrackGymConfig>(run + "/config.yaml").transport.run_id;
+}
+
 class ClusterTest : public TrackGymTest {};
 
 TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
@@ -119,9 +129,11 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kCluster);
   const auto shm_before = launcher::FastDdsShmFiles();
 
-  StatusWatcher status(domains::kCluster);
   auto train = Launch("train --config " + config + " " + domain + " --actors 2 --duration 240s --run-dir " + run,
                       tmp.path() + "/train.out");
+  const std::string run_id = RunIdOf(run);
+  ASSERT_EQ(run_id.size(), 16u) << "a fresh run id in config.yaml";
+  StatusWatcher status(domains::kCluster, run_id);
   const auto& latest = status.by_instance();
   auto await = [&](auto&& done, std::chrono::seconds timeout) { return status.Await(done, timeout); };
   auto counter = [&](const std::string& instance, const std::string& name) { return status.Counter(instance, name); };
@@ -197,6 +209,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_NE(learner_log.find("resumed from " + run + "/checkpoints/checkpoint-"), std::string::npos) << learner_log;
   EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
+  EXPECT_EQ(RunIdOf(run), run_id) << "--resume keeps the run's identity";
   EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
   // 40 s with a checkpoint every 20 s: one evaluated while training, then the final one.
   const std::string resumed_evaluations = ReadTextFile(run + "/evaluations.csv");
@@ -225,17 +238,58 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
 
 // SIGKILL the learner, then the replay server: the launcher restarts each
 // from its newest checkpoint while the actor keeps going, and training goes on.
+// Two runs on one domain and one host: each sees only its own processes and
+// its table gets only its own experience and priorities (the other
+// learner's keys would be unknown here).
+TEST_F(ClusterTest, TwoRunsOnOneDomainTrainSideBySideUnawareOfEachOther) {
+  TempDir tmp;
+  const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+  std::vector<std::unique_ptr<ChildProcess>> trains;
+  std::vector<std::unique_ptr<StatusWatcher>> watchers;
+  for (const char* name : {"a", "b"}) {
+    const std::string run = tmp.path() + "/" + name;
+    trains.push_back(Launch("train --config " + config + " --set transport.domain_id=" +
+                                std::to_string(domains::kTwoClusters) +
+                                " --set training.evaluation.episodes=0 --set replay.table.max_steps=1000000"
+                                " --actors 1 --duration 90s --run-dir " + run,
+                            tmp.path() + "/" + name + ".out"));
+    watchers.push_back(std::make_unique<StatusWatcher>(domains::kTwoClusters, RunIdOf(run)));
+  }
+  for (auto& watcher : watchers) {
+    ASSERT_TRUE(watcher->Await([&] {
+      return watcher->RoleCounter("learner", "updates") >= 10 && watcher->RoleCounter("replay", "priority_updates") > 0 &&
+             watcher->RoleCounter("actor", "weights_version") > 1;
+    }, 150s)) << ReadTextFile(tmp.path() + "/a.out") << ReadTextFile(tmp.path() + "/b.out");
+  }
+  for (auto& watcher : watchers) {
+    std::set<std::string> instances;
+    for (const auto& [instance, s] : watcher->by_instance()) instances.insert(instance);
+    EXPECT_EQ(instances.size(), 3u) << "one replay server, one learner, one actor";
+    // Nothing is evicted from a table this large: an unknown key is the other learner's.
+    EXPECT_EQ(watcher->RoleCounter("replay", "unknown_priority_keys"), 0);
+    EXPECT_EQ(watcher->RoleCounter("replay", "dropped_samples"), 0);
+  }
+  for (auto& train : trains) {
+    train->Signal(SIGINT);
+    EXPECT_EQ(train->Wait(180s), 0);
+  }
+  for (const char* name : {"a", "b"}) {
+    const std::string out = ReadTextFile(tmp.path() + "/" + name + ".out");
+    EXPECT_EQ(out.find("(2 actors)"), std::string::npos) << out;
+  }
+}
+
 TEST_F(ClusterTest, AKilledLearnerOrReplayServerIsRestartedFromItsCheckpointAndTrainingGoesOn) {
   TempDir tmp;
   const std::string run = tmp.path() + "/run";
   const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
   const auto shm_before = launcher::FastDdsShmFiles();
-  StatusWatcher status(domains::kServerKills);
   auto train = Launch("train --config " + config + " --set transport.domain_id=" +
                           std::to_string(domains::kServerKills) +
                           " --set training.checkpoint_period_s=4 --set replay.checkpoint_period_s=4"
                           " --set training.evaluation.episodes=0 --actors 1 --duration 300s --run-dir " + run,
                       tmp.path() + "/train.out");
+  StatusWatcher status(domains::kServerKills, RunIdOf(run));
   const auto& by_role = status.by_role();
   auto await = [&](auto&& done, std::chrono::seconds timeout) { return status.Await(done, timeout); };
   auto counter = [&](const std::string& role, const std::string& name) { return status.RoleCounter(role, name); };
@@ -251,6 +305,8 @@ TEST_F(ClusterTest, AKilledLearnerOrReplayServerIsRestartedFromItsCheckpointAndT
   }, 150s)) << train_out();
 
   // The learner: restarted with --resume, it continues from its checkpoint.
+  // It comes back publishing versions below the one the actor acts with,
+  // and the actor takes them up.
   const pid_t learner = ReadProcesses(run + "/processes").at("learner");
   ASSERT_EQ(::kill(learner, SIGKILL), 0);
   const double checkpointed = static_cast<double>(CompleteCheckpoints(run + "/checkpoints", "MANIFEST").back().first);
@@ -259,6 +315,9 @@ TEST_F(ClusterTest, AKilledLearnerOrReplayServerIsRestartedFromItsCheckpointAndT
     return now.count("learner") && now.at("learner") != learner && from("learner", now.at("learner")) &&
            counter("learner", "updates") > checkpointed + 5;
   }, 120s)) << train_out();
+  EXPECT_TRUE(await([&] { return ReadTextFile(run + "/logs/actor-0.log").find("of a new learner replace") !=
+                                   std::string::npos; }, 60s))
+      << ReadTextFile(run + "/logs/actor-0.log");
   EXPECT_NE(ReadTextFile(run + "/logs/learner.log").find("resumed from " + run + "/checkpoints/checkpoint-"),
             std::string::npos);
 

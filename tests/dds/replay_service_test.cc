@@ -42,6 +42,9 @@ bool AwaitStatus(TopicReader<msg::ProcessStatus>& reader, Done&& done, std::chro
   return false;
 }
 
+// The model our test sequences fit: the server refuses the others.
+const std::string kSampleModelConfig = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/sample_model.yaml";
+
 std::vector<std::string> ReplayArgs(const std::string& dir, bool restore,
                                     const std::string& checkpoint_period = "600") {
   std::vector<std::string> args{REPLAY_SERVER_PATH,
@@ -52,7 +55,8 @@ std::vector<std::string> ReplayArgs(const std::string& dir, bool restore,
                                 "--set", "replay.status_period_s=0.2",
                                 "--set", "replay.checkpoint_dir=" + dir,
                                 "--set", "replay.checkpoint_period_s=" + checkpoint_period,
-                                "--set", "replay.log_dir=" + dir + "/log"};
+                                "--set", "replay.log_dir=" + dir + "/log",
+                                "--config", kSampleModelConfig};
   if (restore) args.push_back("--restore");
   return args;
 }

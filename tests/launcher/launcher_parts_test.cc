@@ -1,5 +1,6 @@
 // The launcher's parts without DDS: supervising processes (restart, ordered
-// stop with escalation), learning-curve plots, orphaned shared-memory files.
+// stop with escalation), learning-curve plots, orphaned shared-memory files,
+// the progress line.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -14,6 +15,8 @@
 
 #include "child_process.h"
 #include "trackgym/common/poll_until.h"
+#include "trackgym/common/process_status.h"
+#include "trackgym/launcher/cluster_progress.h"
 #include "trackgym/launcher/learning_curves.h"
 #include "trackgym/launcher/process_supervisor.h"
 #include "trackgym/launcher/shm_janitor.h"
@@ -103,6 +106,18 @@ TEST(ProcessSupervisorTest, StopSendsSigtermAndKillsWhatIgnoresItAfterTheTimeout
   std::this_thread::sleep_for(100ms);
   EXPECT_TRUE(supervisor.Poll().empty());  // a stopped child is not restarted
   EXPECT_FALSE(supervisor.running("polite"));
+}
+
+TEST(ClusterProgressTest, TheLineCountsTheSamplesEveryProcessDroppedOnceThereAreAny) {
+  ClusterProgress progress;
+  progress.Observe(MakeProcessStatus("replay", "replay-1", 5, {{"items", 40}, {"dropped_samples", 0}}), 5);
+  EXPECT_EQ(progress.Line(5, 60, "0", 5).find("dropped"), std::string::npos);
+  progress.Observe(MakeProcessStatus("replay", "replay-1", 6, {{"items", 41}, {"dropped_samples", 3}}), 6);
+  progress.Observe(MakeProcessStatus("actor", "actor-0", 6, {{"dropped_samples", 1}}), 6);
+  progress.Observe(MakeProcessStatus("learner", "learner", 6, {{"dropped_samples", 2}}), 6);
+  const std::string line = progress.Line(6, 60, "0", 6);
+  EXPECT_NE(line.find("replay 41 "), std::string::npos) << line;
+  EXPECT_NE(line.find("  dropped 6 samples"), std::string::npos) << line;
 }
 
 TEST(LearningCurvesTest, MovingAverageUsesTheLastWindowValues) {

@@ -1,5 +1,5 @@
 // The replay table: eviction, frame sharing, IS weights, rate limiting,
-// priority updates and checkpoints.
+// priority updates and their bound, and checkpoints.
 #include "trackgym/replay/table.h"
 
 #include <gtest/gtest.h>
@@ -60,6 +60,24 @@ TEST(TableTest, SampledBatchCarriesProbabilitiesSizeAndWeights) {
     for (int j = 1; j <= 5; ++j) total += std::pow(j, 0.6);
     EXPECT_NEAR(batch.probabilities[i], std::pow(static_cast<double>(batch.keys[i]), 0.6) / total, 1e-12);
     EXPECT_EQ(SerializeToBytes(batch.sequences[i]), SerializeToBytes(Seq(batch.keys[i] - 1, 1.0f * batch.keys[i])));
+  }
+}
+
+// One huge priority (1e30 here) would otherwise take every sample.
+TEST(TableTest, PrioritiesAboveTheMaximumAreStoredAsTheMaximumAndCounted) {
+  TableConfig config = Loose();
+  config.max_priority = 100;
+  Table table(config);
+  ASSERT_TRUE(table.Insert(Seq(0, 1e30f), 1s).ok());  // key 1
+  ASSERT_TRUE(table.Insert(Seq(1, 1.0f), 1s).ok());   // key 2
+  table.UpdatePriorities({2}, {1e300});
+  table.UpdatePriorities({2}, {1.0});
+  EXPECT_EQ(table.stats().clamped_priorities, 2u);
+  SampledBatch batch;
+  ASSERT_TRUE(table.Sample(8, 1s, &batch).ok());
+  const double total = std::pow(100.0, 0.6) + 1.0;
+  for (size_t i = 0; i < batch.keys.size(); ++i) {
+    EXPECT_NEAR(batch.probabilities[i], (batch.keys[i] == 1 ? std::pow(100.0, 0.6) : 1.0) / total, 1e-12);
   }
 }
 

@@ -45,6 +45,19 @@ std::vector<msg::Frame> MakeFrames(SplitMix64& rng, size_t count, const FrameSha
 
 }  // namespace
 
+ModelContract SampleModelContract() {
+  const SequenceShape shape;
+  ModelContract c;
+  c.height = shape.height;
+  c.width = shape.width;
+  c.history_frames = shape.history_frames;
+  c.vector_dim = 10;
+  c.lstm_size = 16;
+  c.max_steps = shape.num_steps;
+  c.num_actions = 6;
+  return c;
+}
+
 msg::Sequence MakeSequence(uint64_t seed, uint64_t index, const SequenceShape& shape) {
   SplitMix64 rng(seed, index);
   msg::Sequence s;
@@ -88,6 +101,7 @@ msg::Weights MakeWeights(uint64_t seed, uint64_t version, size_t num_floats) {
   w.version(version);
   w.learner_step(version * 100);
   w.publish_time_ns(rng.Next());
+  w.learner_incarnation(seed + 1);
   w.architecture("test-net/" + std::to_string(num_floats));
   w.dtype(0);
   w.num_elements(num_floats);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "trackgym/common/cdr_codec.h"
+#include "trackgym/common/message_validation.h"
 #include <vector>
 
 namespace trackgym::testing {
@@ -26,6 +27,8 @@ struct SequenceShape {
 };
 
 msg::Sequence MakeSequence(uint64_t seed, uint64_t index, const SequenceShape& shape = {});
+// The model a default-shaped sequence fits (tests/data/sample_model.yaml too).
+ModelContract SampleModelContract();
 msg::Weights MakeWeights(uint64_t seed, uint64_t version, size_t num_floats);
 msg::SampleRequest MakeSampleRequest(uint64_t seed, uint64_t index);
 msg::SampleBatch MakeSampleBatch(uint64_t seed, uint64_t index, uint32_t batch_size = 4);

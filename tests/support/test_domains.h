@@ -19,4 +19,8 @@ inline constexpr int kExperiment = 172;
 inline constexpr int kSignalBurst = 173;
 inline constexpr int kServerKills = 174;
 inline constexpr int kLogTail = 175;
+inline constexpr int kUndecodable = 176;
+inline constexpr int kUndecodableReplay = 177;
+inline constexpr int kTwoRuns = 178;
+inline constexpr int kTwoClusters = 179;
 }  // namespace trackgym::testing::domains

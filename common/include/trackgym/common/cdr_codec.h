@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "trackgym/common/topics.h"
@@ -21,14 +23,20 @@ std::vector<uint8_t> SerializeMessage(const Message& message) {
   return std::vector<uint8_t>(payload.data, payload.data + payload.length);
 }
 
-// false when the bytes are not a valid encoding of Message.
+// false when the bytes are not a valid encoding of Message (then `*reason`,
+// when given, says why, and `*out` is default-constructed). Never throws on
+// any bytes, and allocates at most a small multiple of `size`.
 template <typename Message>
-bool DeserializeMessage(const uint8_t* bytes, size_t size, Message* out) {
+bool DeserializeMessage(const uint8_t* bytes, size_t size, Message* out,
+                        std::string* reason = nullptr) {
   typename MessageTraits<Message>::PubSubType type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
-  std::memcpy(payload.data, bytes, size);
+  if (size > 0) std::memcpy(payload.data, bytes, size);
   payload.length = static_cast<uint32_t>(size);
-  return type.deserialize(&payload, out);
+  if (type.deserialize(&payload, out)) return true;
+  std::string failure = TakeDecodeFailure();
+  if (reason != nullptr) *reason = std::move(failure);
+  return false;
 }
 
 }  // namespace trackgym

@@ -31,9 +31,26 @@ struct BatchLimits {
   uint32_t max_credits = 64;
 };
 
+// What one run's model takes. A sequence valid in itself but made for
+// another model (other frame sizes, stack depth, vector or LSTM size) would
+// be stored and then make the learner drop every batch it is sampled into.
+struct ModelContract {
+  uint32_t height = 0;          // of every frame; 0: nothing is checked
+  uint32_t width = 0;
+  uint32_t history_frames = 0;  // frame_stack - 1
+  bool rgb = true;              // rgb frames required
+  uint32_t vector_dim = 0;
+  uint32_t lstm_size = 0;       // LSTM state, when a sequence carries one
+  uint32_t max_steps = 0;       // the learner's sequence length
+  uint32_t num_actions = 0;
+};
+
 std::string ValidateFrame(const msg::Frame& frame, const SequenceLimits& limits);
 std::string ValidateSequence(const msg::Sequence& sequence, const SequenceLimits& limits = {});
-// Verifies the checksum too. max_bytes bounds the blob (default 1 GiB).
+// "" when a (valid) sequence fits `contract`, else a short stable reason.
+std::string CheckSequenceFitsModel(const msg::Sequence& sequence, const ModelContract& contract);
+// Verifies the checksum and that every parameter is finite too. max_bytes
+// bounds the blob (default 1 GiB).
 std::string ValidateWeights(const msg::Weights& weights, uint64_t max_bytes = uint64_t{1} << 30);
 std::string ValidateSampleRequest(const msg::SampleRequest& request, const BatchLimits& limits = {});
 std::string ValidateSampleBatch(const msg::SampleBatch& batch, const SequenceLimits& limits = {},

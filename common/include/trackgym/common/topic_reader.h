@@ -6,8 +6,10 @@
 // whose resource limits then push back on reliable writers: nothing is lost
 // and memory stays bounded. Take() refills the queue from the history.
 //
-// Every sample passes `validator` first; one it rejects (or one without
-// valid data) is counted by reason, logged (rate-limited) and dropped.
+// Every sample is decoded by a guarded decoder (guarded_pub_sub_type.h) and
+// then passes `validator`; one that does not decode, or that the validator
+// rejects, is counted by reason, logged (rate-limited) and dropped. Samples
+// without valid data (dispose / unregister notifications) are skipped.
 //
 // Take() may be called from any thread; the listener runs on a DDS thread.
 
@@ -143,7 +145,15 @@ class TopicReader {
     while (!queue_.full()) {
       Message message;
       eprosima::fastdds::dds::SampleInfo info;
-      if (reader_->take_next_sample(&message, &info) != ReturnCode_t::RETCODE_OK) return;
+      (void)TakeDecodeFailure();  // one left by a decode outside this reader
+      const ReturnCode_t taken = reader_->take_next_sample(&message, &info);
+      // Fast DDS removes a sample that did not decode and returns an error
+      // for it: the next take gets the next sample.
+      if (const std::string failure = TakeDecodeFailure(); !failure.empty()) {
+        Reject("undecodable: " + failure);
+        continue;
+      }
+      if (taken != ReturnCode_t::RETCODE_OK) return;
       if (!info.valid_data) continue;  // dispose / unregister notifications
       const std::string reason = validator_ ? validator_(message) : std::string();
       if (!reason.empty()) {

@@ -7,6 +7,8 @@
 #include <trackgym/msg/TelemetryPubSubTypes.h>
 #include <trackgym/msg/WeightsPubSubTypes.h>
 
+#include "trackgym/common/guarded_pub_sub_type.h"
+
 namespace trackgym {
 
 struct TopicSpec {
@@ -15,25 +17,41 @@ struct TopicSpec {
   const char* reader_profile;
 };
 
-// Message type -> generated TopicDataType.
+// Message type -> its TopicDataType: the generated one with a guarded decoder.
 template <typename Message>
 struct MessageTraits;
 template <>
-struct MessageTraits<msg::Sequence> { using PubSubType = msg::SequencePubSubType; };
+struct MessageTraits<msg::Sequence> {
+  using PubSubType = GuardedPubSubType<msg::Sequence, msg::SequencePubSubType>;
+};
 template <>
-struct MessageTraits<msg::Weights> { using PubSubType = msg::WeightsPubSubType; };
+struct MessageTraits<msg::Weights> {
+  using PubSubType = GuardedPubSubType<msg::Weights, msg::WeightsPubSubType>;
+};
 template <>
-struct MessageTraits<msg::SampleRequest> { using PubSubType = msg::SampleRequestPubSubType; };
+struct MessageTraits<msg::SampleRequest> {
+  using PubSubType = GuardedPubSubType<msg::SampleRequest, msg::SampleRequestPubSubType>;
+};
 template <>
-struct MessageTraits<msg::SampleBatch> { using PubSubType = msg::SampleBatchPubSubType; };
+struct MessageTraits<msg::SampleBatch> {
+  using PubSubType = GuardedPubSubType<msg::SampleBatch, msg::SampleBatchPubSubType>;
+};
 template <>
-struct MessageTraits<msg::PriorityUpdate> { using PubSubType = msg::PriorityUpdatePubSubType; };
+struct MessageTraits<msg::PriorityUpdate> {
+  using PubSubType = GuardedPubSubType<msg::PriorityUpdate, msg::PriorityUpdatePubSubType>;
+};
 template <>
-struct MessageTraits<msg::EpisodeResult> { using PubSubType = msg::EpisodeResultPubSubType; };
+struct MessageTraits<msg::EpisodeResult> {
+  using PubSubType = GuardedPubSubType<msg::EpisodeResult, msg::EpisodeResultPubSubType>;
+};
 template <>
-struct MessageTraits<msg::Curriculum> { using PubSubType = msg::CurriculumPubSubType; };
+struct MessageTraits<msg::Curriculum> {
+  using PubSubType = GuardedPubSubType<msg::Curriculum, msg::CurriculumPubSubType>;
+};
 template <>
-struct MessageTraits<msg::ProcessStatus> { using PubSubType = msg::ProcessStatusPubSubType; };
+struct MessageTraits<msg::ProcessStatus> {
+  using PubSubType = GuardedPubSubType<msg::ProcessStatus, msg::ProcessStatusPubSubType>;
+};
 
 namespace topics {
 // Loss-free bounded streams: RELIABLE, KEEP_ALL, bounded resources → back-pressure.

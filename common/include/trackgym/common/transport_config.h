@@ -25,6 +25,12 @@ struct TransportConfig {
   int udp_buffer_kb = 4096;
   // How long a write may wait for reader space (back-pressure) in total.
   double write_timeout_s = 10.0;
+  // The run this process belongs to. Its writers and readers match only
+  // those of the same run (DDS partition "trackgym.run.<run_id>"), so runs
+  // sharing a domain never see each other's traffic. `trackgym train` sets
+  // a fresh one per run and --resume keeps it. Empty: the default
+  // partition (tools and tests outside any run). Letters, digits, '-', '_'.
+  std::string run_id;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -36,8 +42,15 @@ struct TransportConfig {
     a->Visit("shm_segment_mb", &shm_segment_mb);
     a->Visit("udp_buffer_kb", &udp_buffer_kb);
     a->Visit("write_timeout_s", &write_timeout_s);
+    a->Visit("run_id", &run_id);
   }
   void Validate() const;
 };
+
+// The DDS partition of a run's traffic: "" for an empty run id.
+std::string RunPartition(const std::string& run_id);
+
+// A new run id: 16 random hex digits.
+std::string NewRunId();
 
 }  // namespace trackgym

@@ -4,6 +4,7 @@
 
 #include "trackgym/actor/actor_config.h"
 #include "trackgym/common/logging_config.h"
+#include "trackgym/common/message_validation.h"
 #include "trackgym/common/transport_config.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/learner/training_config.h"
@@ -40,5 +41,9 @@ struct TrackGymConfig {
 // The environment a policy trained with `config` is evaluated in: env at
 // training.evaluation.level (when set).
 sim::EnvConfig EvaluationEnv(const TrackGymConfig& config);
+
+// What the run's learner takes from the replay table: the replay server
+// refuses sequences made for another model.
+ModelContract ModelContractOf(const TrackGymConfig& config);
 
 }  // namespace trackgym

@@ -25,13 +25,16 @@ struct ClusterTotals {
   double replay_items = 0;
   double priority_updates = 0;
   int actors = 0;               // actors heard from within the last 5 s
+  double dropped_samples = 0;   // invalid or undecodable samples, all processes
 };
 
 class ClusterProgress {
  public:
   void Observe(const msg::ProcessStatus& status, double now_s);
   ClusterTotals Totals(double now_s) const;
-  // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ...  restarts 1 (actor 1)"
+  // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ...  restarts 1 (actor 1)",
+  // then "  dropped N samples" once any process dropped an invalid or
+  // undecodable sample.
   std::string Line(double elapsed_s, double duration_s, const std::string& restarts, double now_s) const;
 
  private:

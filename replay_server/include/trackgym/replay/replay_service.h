@@ -26,6 +26,7 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/dds_participant.h"
+#include "trackgym/common/message_validation.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/replay/experience_log.h"
@@ -36,7 +37,9 @@ namespace trackgym::replay {
 
 class ReplayService {
  public:
-  ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table, const ReplayConfig& config);
+  // Sequences that do not fit `model` (the run's; default: any) are counted and dropped.
+  ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table, const ReplayConfig& config,
+                const ModelContract& model = {});
   ~ReplayService();
 
   void Start();

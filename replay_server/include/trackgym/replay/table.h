@@ -51,6 +51,7 @@ struct TableStats {
   uint64_t evicted = 0;
   uint64_t priority_updates = 0;
   uint64_t unknown_priority_keys = 0;  // updates for keys evicted meanwhile
+  uint64_t clamped_priorities = 0;     // priorities above max_priority, stored as max_priority
 };
 
 // w_i = (N·P(i))^−σ / max_j w_j.
@@ -113,6 +114,8 @@ class Table {
   };
 
   uint64_t InsertLocked(msg::Sequence&& sequence, double priority, uint64_t key);
+  // Into [kMinPriority, config.max_priority], counting what was clamped.
+  double ClampPriorityLocked(double priority);
   void EvictLocked();
   void DeleteLocked(uint64_t key);
   msg::Sequence AssembleLocked(const Item& item) const;

@@ -19,6 +19,9 @@ struct TableConfig {
   double samples_per_insert = 4.0;
   int64_t min_size_to_sample = 100;  // items
   double error_buffer = 400.0;       // samples
+  // Priorities (p_i of eq. 8) above this are stored as this: one huge
+  // value, sent in error or on purpose, must not pin sampling to one item.
+  double max_priority = 1e4;
   uint64_t seed = 1;
 
   template <typename A> void Serialize(A* a) {
@@ -31,6 +34,7 @@ struct TableConfig {
     a->Visit("samples_per_insert", &samples_per_insert);
     a->Visit("min_size_to_sample", &min_size_to_sample);
     a->Visit("error_buffer", &error_buffer);
+    a->Visit("max_priority", &max_priority);
     a->Visit("seed", &seed);
   }
   void Validate() const;
