@@ -11,6 +11,17 @@ endif()
 
 option(TRACKGYM_BUILD_TESTS "Build the test suite" ON)
 option(TRACKGYM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# libFuzzer targets (fuzz/, run by bench/fuzz.sh): clang only; every
+# library is then built with coverage, ASan and UBSan. A separate build tree.
+option(TRACKGYM_FUZZ "Build the fuzz targets (clang)" OFF)
+if(TRACKGYM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRACKGYM_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TrackGymWarnings)
@@ -45,5 +56,8 @@ if(TRACKGYM_BUILD_TESTS)
   add_subdirectory(tests)
   if(TRACKGYM_BUILD_BENCHMARKS)
     add_subdirectory(bench)
+  endif()
+  if(TRACKGYM_FUZZ)
+    add_subdirectory(fuzz)  # its seed writer uses the tests' message generators
   endif()
 endif()

@@ -23,7 +23,12 @@ YamlReadArchive::YamlReadArchive(const YAML::Node& node, std::string key_prefix,
 void YamlReadArchive::RejectUnknownKeys() const {
   if (!node_.IsMap()) return;
   for (const auto& entry : node_) {
-    const std::string name = entry.first.as<std::string>();
+    // A YAML key may itself be a list or a map ("? {a: 1}: 2"): not a name.
+    if (!entry.first.IsScalar()) {
+      throw ConfigError(internal::JoinKey(prefix_, "?"), internal::Describe(entry.first),
+                        "a key must be a plain name, not a list or a map", source_);
+    }
+    const std::string name = entry.first.Scalar();
     if (visited_.count(name) == 0) {
       std::string known;
       for (const auto& k : visited_) known += (known.empty() ? "" : ", ") + k;

@@ -322,8 +322,9 @@ Status Table::Restore(const std::string& dir) {
   for (uint64_t i = 0; i < count; ++i) {
     uint64_t key = 0, length = 0;
     double priority = 0;
+    // Compared without adding: a length near 2^64 must not wrap around.
     if (!Get(data, &pos, &key) || !Get(data, &pos, &priority) || !Get(data, &pos, &length) ||
-        pos + length > data.size()) {
+        length > data.size() - pos) {
       return Status::DataLoss("replay checkpoint item truncated");
     }
     msg::Sequence s;

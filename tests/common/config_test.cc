@@ -156,6 +156,14 @@ TEST_F(ConfigTest, UnknownKeyNamesKeyAndFile) {
   EXPECT_NE(std::string(e.what()).find("domain_id"), std::string::npos) << "lists the known keys";
 }
 
+// Found by fuzz_config: a YAML key that is a map escaped as a yaml-cpp
+// conversion error instead of naming the section it is in.
+TEST_F(ConfigTest, AKeyThatIsAMapIsAConfigErrorNamingItsSection) {
+  const ConfigError e = LoadError("env:\n  ? {physics: 1}\n  : 2\n");
+  EXPECT_EQ(e.key(), "env.?");
+  EXPECT_NE(std::string(e.what()).find("plain name"), std::string::npos) << e.what();
+}
+
 TEST_F(ConfigTest, UnknownTopLevelSection) {
   EXPECT_EQ(LoadError("transprot:\n  domain_id: 3\n").key(), "transprot");
 }

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <set>
 
 #include "child_process.h"
+#include "text_file.h"
+#include "trackgym/common/checksum.h"
 #include "sample_messages.h"
 
 namespace trackgym::replay {
@@ -211,6 +214,27 @@ TEST_F(TableCheckpointTest, RoundTripKeepsItemsPrioritiesAndCounters) {
   uint64_t next = 0;
   ASSERT_TRUE(restored.Insert(Seq(9), 1s, &next).ok());
   EXPECT_EQ(next, keys.back() + 1) << "keys continue";
+}
+
+// Found by fuzz_replay_checkpoint: a length near 2^64 wrapped around the
+// bounds check and a 4 GiB payload was allocated. The file passes its CRC
+// check (a bug, not damage, wrote it), so only the parser can refuse it.
+TEST_F(TableCheckpointTest, AnItemLengthBeyondTheFileIsRefusedEvenWhenItWrapsAround) {
+  Table table(Loose());
+  ASSERT_TRUE(table.Insert(Seq(0), 1s).ok());
+  const std::string path = dir_.path() + "/checkpoint-1";
+  ASSERT_TRUE(table.Checkpoint(path).ok());
+  std::string data = trackgym::testing::ReadTextFile(path + "/table.bin");
+  // "TGREPLAY1\n", six 8-byte header fields, then the first item's key and priority.
+  const size_t length_offset = 10 + 6 * 8 + 8 + 8;
+  const uint64_t wraps = ~uint64_t{0} - 16;
+  std::memcpy(data.data() + length_offset, &wraps, 8);
+  std::ofstream(path + "/table.bin", std::ios::binary | std::ios::trunc) << data;
+  std::ofstream(path + "/DONE", std::ios::trunc) << data.size() << ' ' << std::hex << Crc32(data.data(), data.size());
+  Table other(Loose());
+  const Status restored = other.Restore(path);
+  EXPECT_EQ(restored.code(), StatusCode::kDataLoss);
+  EXPECT_NE(restored.message().find("item truncated"), std::string::npos) << restored.ToString();
 }
 
 TEST_F(TableCheckpointTest, IncompleteOrCorruptCheckpointIsNeverLoaded) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,11 @@ std::vector<uint8_t> SerializeMessage(const Message& message) {
 template <typename Message>
 bool DeserializeMessage(const uint8_t* bytes, size_t size, Message* out,
                         std::string* reason = nullptr) {
+  if (size > std::numeric_limits<uint32_t>::max()) {  // more than a DDS payload can hold
+    if (reason != nullptr) *reason = "larger than any DDS payload";
+    *out = Message();
+    return false;
+  }
   typename MessageTraits<Message>::PubSubType type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, bytes, size);
