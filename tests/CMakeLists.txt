@@ -79,7 +79,9 @@ target_compile_definitions(replay_service_tests PRIVATE
 target_link_libraries(replay_service_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
 add_dependencies(replay_service_tests dds_peer trackgym-replay trackgym-play)
 trackgym_strict_warnings(replay_service_tests)
-gtest_discover_tests(replay_service_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# It SIGKILLs a replay server, whose shared memory is orphaned until cleaned.
+gtest_discover_tests(replay_service_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 RESOURCE_LOCK dev_shm)
 
 # Undecodable samples from a raw-CDR writer, into a reader and the replay server.
 add_executable(hostile_traffic_tests dds/hostile_traffic_test.cc)

@@ -23,10 +23,18 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::shared_ptr<DdsParticipant> Participant(int domain, const std::string& name) {
+// UDP only: participants of this process that use shared memory warn when
+// one of them is deleted while the others still send to its port.
+TransportConfig UdpOnly(int domain, const std::string& run_id = "") {
   TransportConfig transport;
   transport.domain_id = domain;
-  return std::make_shared<DdsParticipant>(transport, name);
+  transport.shared_memory = false;
+  transport.run_id = run_id;
+  return transport;
+}
+
+std::shared_ptr<DdsParticipant> Participant(int domain, const std::string& name) {
+  return std::make_shared<DdsParticipant>(UdpOnly(domain), name);
 }
 
 template <typename Message>
@@ -77,10 +85,7 @@ TEST_F(HostileTrafficTest, AnUndecodableSampleIsCountedByReasonAndTheReaderGoesO
 }
 
 std::shared_ptr<DdsParticipant> RunParticipant(int domain, const std::string& run_id) {
-  TransportConfig transport;
-  transport.domain_id = domain;
-  transport.run_id = run_id;
-  return std::make_shared<DdsParticipant>(transport, "run-" + run_id);
+  return std::make_shared<DdsParticipant>(UdpOnly(domain, run_id), "run-" + run_id);
 }
 
 TEST_F(HostileTrafficTest, TheTrafficOfAnotherRunOnTheSameDomainIsNeverSeen) {
@@ -168,7 +173,10 @@ TEST_F(HostileTrafficTest, TheReplayServerSurvivesUndecodableSamplesAndItsMemory
   ChildProcess replay({REPLAY_SERVER_PATH, "--config", std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/sample_model.yaml",
                        "--set", "transport.domain_id=" + std::to_string(domain), "--set", "replay.status_period_s=0.2",
                        "--set", "replay.checkpoint_dir=" + dir.path()});
-  auto participant = Participant(domain, "hostile");
+  // The only participant of this process: shared memory, like actors use.
+  TransportConfig transport;
+  transport.domain_id = domain;
+  auto participant = std::make_shared<DdsParticipant>(transport, "hostile");
   TopicReader<msg::ProcessStatus> status(participant, topics::kStatus, &Kind<msg::ProcessStatus>::Validate);
   TopicWriter<RawSample<msg::Sequence>> experience(participant, topics::kExperience);
   TopicWriter<RawSample<msg::SampleRequest>> requests(participant, topics::kSampleRequests);
@@ -198,12 +206,13 @@ TEST_F(HostileTrafficTest, TheReplayServerSurvivesUndecodableSamplesAndItsMemory
   ASSERT_TRUE(AwaitReplayStatus(
       status,
       [](const auto& s) {
-        return Counter(s, "inserts") == 2 && Counter(s, "rejected_requests") == 1 &&
-               Counter(s, "rejected_priority_updates") == 1;
+        // A large sample may complete after a small one written later.
+        return Counter(s, "inserts") == 2 && Counter(s, "rejected_sequences") == 4 &&
+               Counter(s, "rejected_requests") == 1 && Counter(s, "rejected_priority_updates") == 1;
       },
       &last))
-      << "inserts " << Counter(last, "inserts") << ", rejected requests " << Counter(last, "rejected_requests");
-  EXPECT_EQ(Counter(last, "rejected_sequences"), 4);
+      << "inserts " << Counter(last, "inserts") << ", rejected sequences " << Counter(last, "rejected_sequences")
+      << ", requests " << Counter(last, "rejected_requests");
   EXPECT_EQ(CountersStartingWith(last, "rejected: undecodable: "), 3);
   EXPECT_EQ(Counter(last, "rejected: frame size not the model's"), 1);
   EXPECT_EQ(Counter(last, "dropped_samples"), 6);
