@@ -109,13 +109,19 @@ std::string TimestampedRunDir() {
 }
 
 // A checkpoint-N directory, or a checkpoints/ directory, or a run directory.
-std::string ResolveCheckpoint(const std::string& given) {
-  if (fs::exists(fs::path(given) / "MANIFEST")) return given;
+// The directory of checkpoints `given` names (a run directory, its best/,
+// or a checkpoints/ directory); "" when `given` is one checkpoint.
+std::string CheckpointDirOf(const std::string& given) {
+  if (fs::exists(fs::path(given) / "MANIFEST")) return "";
   for (const std::string& dir : {given + "/checkpoints", given}) {
-    const std::string newest = NewestCheckpoint(dir, "MANIFEST");
-    if (!newest.empty()) return newest;
+    if (!NewestCheckpoint(dir, "MANIFEST").empty()) return dir;
   }
   throw std::runtime_error(given + ": no learner checkpoint there");
+}
+
+std::string ResolveCheckpoint(const std::string& given) {
+  const std::string dir = CheckpointDirOf(given);
+  return dir.empty() ? given : NewestCheckpoint(dir, "MANIFEST");
 }
 
 struct TrainOptions {
@@ -502,8 +508,24 @@ class EvalApp : public Application {
   int run() override {
     std::unique_ptr<learner::ActingPolicy> policy;
     int64_t updates = 0;
-    if (Status s = LoadCheckpointPolicy(config_, checkpoint_, options_.seed, &policy, &updates); !s.ok()) {
-      std::fprintf(stderr, "trackgym eval: %s: %s\n", checkpoint_.c_str(), s.ToString().c_str());
+    const auto load = [&](const std::string& path) {
+      return LoadCheckpointPolicy(config_, path, options_.seed, &policy, &updates);
+    };
+    // Of a directory, the newest checkpoint that loads: a damaged one is
+    // skipped with a warning naming it.
+    const std::string dir = CheckpointDirOf(options_.checkpoint);
+    Status loaded;
+    if (dir.empty()) {
+      loaded = load(checkpoint_);
+    } else {
+      const std::string path = LoadNewestCheckpoint(dir, "MANIFEST", load, &loaded);
+      if (!path.empty()) {
+        checkpoint_ = path;
+        loaded = Status::Ok();
+      }
+    }
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "trackgym eval: %s: %s\n", checkpoint_.c_str(), loaded.ToString().c_str());
       return 1;
     }
     EvaluationOptions evaluation;

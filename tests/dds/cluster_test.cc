@@ -234,6 +234,24 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string best_table = ReadTextFile(tmp.path() + "/eval_best.out");
   EXPECT_EQ(*best_code, 0) << best_table;
   EXPECT_NE(best_table.find("checkpoint " + run + "/best/checkpoint-"), std::string::npos) << best_table;
+
+  // A damaged newest checkpoint (a file that no longer matches its MANIFEST):
+  // eval of the run takes the one before it, and says which it skipped.
+  const auto checkpoints = CompleteCheckpoints(run + "/checkpoints", "MANIFEST");
+  ASSERT_GE(checkpoints.size(), 2u);
+  const fs::path newest = checkpoints.back().second;
+  for (const auto& file : fs::directory_iterator(newest)) {
+    if (file.path().filename() != "MANIFEST") fs::resize_file(file.path(), fs::file_size(file.path()) / 2);
+  }
+  auto fallback = Launch("eval --checkpoint " + run + " --episodes 1", tmp.path() + "/eval_fallback.out");
+  const auto fallback_code = fallback->Wait(120s);
+  ASSERT_TRUE(fallback_code.has_value());
+  const std::string fallback_out = ReadTextFile(tmp.path() + "/eval_fallback.out");
+  EXPECT_EQ(*fallback_code, 0) << fallback_out;
+  EXPECT_NE(fallback_out.find(newest.string()), std::string::npos) << "names the skipped one: " << fallback_out;
+  EXPECT_NE(fallback_out.find("checkpoint " + checkpoints[checkpoints.size() - 2].second + " (update"),
+            std::string::npos)
+      << fallback_out;
 }
 
 // SIGKILL the learner, then the replay server: the launcher restarts each
