@@ -16,6 +16,7 @@
 
 #include "child_process.h"
 #include "log_guard.h"
+#include "shm_check.h"
 #include "test_domains.h"
 #include "text_file.h"
 #include "trackgym/common/checkpoint_directory.h"
@@ -44,12 +45,6 @@ std::map<std::string, pid_t> ReadProcesses(const std::string& path) {
 
 bool Alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 
-// Fast DDS shared-memory files left behind since `before` (tests running
-// beside this one may hold files of their own, but those are in use).
-std::vector<std::string> NewShmFiles(const std::set<std::string>& before) {
-  const auto orphaned = launcher::OrphanedShmFiles(before);
-  return {orphaned.begin(), orphaned.end()};
-}
 
 // The launcher with its output in `log`; `exec` keeps its pid.
 std::unique_ptr<ChildProcess> Launch(const std::string& args, const std::string& log) {
@@ -178,7 +173,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_EQ(*code, 0) << ReadTextFile(tmp.path() + "/train.out");
   for (const auto& [name, pid] : all) EXPECT_FALSE(Alive(pid)) << name;
   EXPECT_FALSE(Alive(killed));
-  EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kCluster), std::vector<std::string>{});
   const std::string out = ReadTextFile(tmp.path() + "/train.out");
   EXPECT_NE(out.find("actor-0 exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("1 actor restarts"), std::string::npos) << out;
@@ -210,7 +205,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
   EXPECT_EQ(RunIdOf(run), run_id) << "--resume keeps the run's identity";
-  EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kCluster), std::vector<std::string>{});
   // 40 s with a checkpoint every 20 s: one evaluated while training, then the final one.
   const std::string resumed_evaluations = ReadTextFile(run + "/evaluations.csv");
   EXPECT_GE(lines(resumed_evaluations), 4) << resumed_evaluations;
@@ -365,7 +360,7 @@ TEST_F(ClusterTest, AKilledLearnerOrReplayServerIsRestartedFromItsCheckpointAndT
   EXPECT_NE(out.find("learner exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("replay exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("1 learner, 1 replay restarts"), std::string::npos) << out;
-  EXPECT_EQ(NewShmFiles(shm_before), std::vector<std::string>{});
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kServerKills), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "child_process.h"
 #include "log_guard.h"
+#include "shm_check.h"
 #include "test_domains.h"
 #include "text_file.h"
 #include "trackgym/common/config_loader.h"
@@ -96,7 +97,7 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
   ASSERT_TRUE(code.has_value()) << out;
   ASSERT_EQ(*code, 0) << out;
   // The killed runner's training processes stopped in order: nothing left in /dev/shm.
-  EXPECT_EQ(launcher::OrphanedShmFiles(shm_before), std::set<std::string>{});
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kExperiment), std::vector<std::string>{});
 
   // The finished run was not redone.
   EXPECT_EQ(fs::last_write_time(Run("DD", "basic") + "/DONE"), done_time);
