@@ -1,5 +1,6 @@
 #include "trackgym/launcher/shm_janitor.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -44,20 +45,29 @@ std::set<std::string> ShmInUse(const std::string& shm_dir) {
   return used;
 }
 
+bool IsPortFileOfAnotherDomain(const std::string& name, int domain) {
+  const size_t at = name.find("fastrtps_port");
+  int port = 0;
+  return at != std::string::npos && std::sscanf(name.c_str() + at, "fastrtps_port%d", &port) == 1 &&
+         (port - 7400) / 250 != domain;
+}
+
 }  // namespace
 
-std::set<std::string> OrphanedShmFiles(const std::set<std::string>& before, const std::string& shm_dir) {
+std::set<std::string> OrphanedShmFiles(const std::set<std::string>& before, const std::string& shm_dir, int domain) {
   const std::set<std::string> used = ShmInUse(shm_dir);
   std::set<std::string> orphaned;
   for (const std::string& name : FastDdsShmFiles(shm_dir)) {
-    if (before.count(name) == 0 && used.count(name) == 0) orphaned.insert(name);
+    if (before.count(name) || used.count(name)) continue;
+    if (domain >= 0 && IsPortFileOfAnotherDomain(name, domain)) continue;
+    orphaned.insert(name);
   }
   return orphaned;
 }
 
-int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir) {
+int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir, int domain) {
   int removed = 0;
-  for (const std::string& name : OrphanedShmFiles(before, shm_dir)) {
+  for (const std::string& name : OrphanedShmFiles(before, shm_dir, domain)) {
     std::error_code ec;
     if (fs::remove(fs::path(shm_dir) / name, ec)) ++removed;
   }

@@ -236,7 +236,7 @@ class TrainApp : public Application {
       std::fflush(stdout);
       EvaluateNewestCheckpoint([] { return true; });
     }
-    const int removed = RemoveOrphanedShm(shm_before_);
+    const int removed = RemoveOrphanedShm(shm_before_, "/dev/shm", config_.transport.domain_id);
     if (removed > 0) spdlog::info("removed {} shared-memory files left by killed processes", removed);
     Summarize();
     return code;
@@ -319,7 +319,7 @@ class TrainApp : public Application {
           if (tty) std::printf("\n");
           spdlog::warn("{} exited with code {}; restarting it", e.name, e.code);
           // Its shared-memory files, before its successor opens the same ports.
-          RemoveOrphanedShm(shm_before_);
+          RemoveOrphanedShm(shm_before_, "/dev/shm", config_.transport.domain_id);
         } else if (e.name == "learner" && e.code == 0) {
           if (tty) std::printf("\n");
           spdlog::info("learner finished (training.max_updates or training.max_episodes reached)");

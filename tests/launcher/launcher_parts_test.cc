@@ -173,6 +173,11 @@ TEST(ShmJanitorTest, RemovesOnlyNewFilesThatNoProcessHoldsOpen) {
   ::close(held);
   EXPECT_EQ(FastDdsShmFiles(dir.path()), (std::set<std::string>{"fastrtps_old", "fastrtps_in_use"}));
   EXPECT_TRUE(std::filesystem::exists(dir.path() + "/unrelated"));
+  // Scoped to domain 0 (ports 7400..7649): another domain's port files stay.
+  touch("fastrtps_port7413");
+  touch("sem.fastrtps_port47662_mutex");
+  touch("fastrtps_port47662");
+  EXPECT_EQ(OrphanedShmFiles(before, dir.path(), 0), (std::set<std::string>{"fastrtps_in_use", "fastrtps_port7413"}));
 }
 
 }  // namespace
