@@ -1,14 +1,18 @@
 #include "trackgym/common/guarded_pub_sub_type.h"
 
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace trackgym {
 namespace {
-thread_local std::string last_decode_failure;
+thread_local std::vector<std::string> decode_failures;
 }  // namespace
 
-std::string TakeDecodeFailure() { return std::exchange(last_decode_failure, std::string()); }
+std::vector<std::string> TakeDecodeFailures() {
+  return std::exchange(decode_failures, std::vector<std::string>());
+}
 
-void RecordDecodeFailure(std::string reason) { last_decode_failure = std::move(reason); }
+void RecordDecodeFailure(std::string reason) { decode_failures.push_back(std::move(reason)); }
 
 }  // namespace trackgym

@@ -49,6 +49,15 @@ RawSample<Message> Truncated(const Message& message, size_t cut) {
   return raw;
 }
 
+// The reader's next messages are `expected`, in order.
+void ExpectToTake(TopicReader<msg::EpisodeResult>& reader, std::initializer_list<msg::EpisodeResult> expected) {
+  for (const msg::EpisodeResult& message : expected) {
+    msg::EpisodeResult received;
+    ASSERT_TRUE(reader.Take(30s, &received).ok());
+    EXPECT_EQ(received, message);
+  }
+}
+
 class HostileTrafficTest : public TrackGymTest {};
 
 TEST_F(HostileTrafficTest, AnUndecodableSampleIsCountedByReasonAndTheReaderGoesOn) {
@@ -70,11 +79,7 @@ TEST_F(HostileTrafficTest, AnUndecodableSampleIsCountedByReasonAndTheReaderGoesO
         bad_encapsulation, Raw(last)}) {
     ASSERT_TRUE(raw.Write(sample).ok());
   }
-  for (const msg::EpisodeResult& expected : {first, last}) {
-    msg::EpisodeResult received;
-    ASSERT_TRUE(reader.Take(30s, &received).ok());
-    EXPECT_EQ(received, expected);
-  }
+  ExpectToTake(reader, {first, last});
   const ReaderCounters counters = reader.counters();
   EXPECT_EQ(counters.accepted, 2u);
   EXPECT_EQ(counters.rejected, 4u);
@@ -82,6 +87,34 @@ TEST_F(HostileTrafficTest, AnUndecodableSampleIsCountedByReasonAndTheReaderGoesO
   EXPECT_EQ(counters.rejected_by_reason.at("undecodable: curriculum_level: ends early"), 1u);
   EXPECT_EQ(counters.rejected_by_reason.at("undecodable: schema_version: ends early"), 1u);
   EXPECT_EQ(counters.rejected_by_reason.at("undecodable: not a plain CDR encapsulation"), 1u);
+}
+
+// Samples that arrive while the reader's queue is full wait in the DDS
+// history; one take then meets the undecodable ones and the good one after
+// them together.
+TEST_F(HostileTrafficTest, UndecodableSamplesTakenTogetherDoNotCostTheGoodOneAfterThem) {
+  ExpectLogContaining("dropped invalid sample");
+  auto sender = Participant(domains::kUndecodableTogether, "raw-writer");
+  auto receiver = Participant(domains::kUndecodableTogether, "reader");
+  TopicReader<msg::EpisodeResult> reader(receiver, topics::kEpisodeResults,
+                                         &Kind<msg::EpisodeResult>::Validate, /*queue_capacity=*/1);
+  TopicWriter<RawSample<msg::EpisodeResult>> raw(sender, topics::kEpisodeResults);
+  ASSERT_TRUE(raw.WaitForReaders(1, 30s).ok());
+  ASSERT_TRUE(reader.WaitForWriters(1, 30s).ok());
+
+  const msg::EpisodeResult first = MakeEpisodeResult(4, 1);
+  const msg::EpisodeResult last = MakeEpisodeResult(4, 2);
+  ASSERT_TRUE(raw.Write(Raw(first)).ok());
+  ASSERT_TRUE(raw.WaitForAcknowledgments(30s).ok());
+  for (const RawSample<msg::EpisodeResult>& sample :
+       {Truncated(first, 4), RawSample<msg::EpisodeResult>{{0, 1, 0, 0}}, Truncated(first, 8), Raw(last)}) {
+    ASSERT_TRUE(raw.Write(sample).ok());
+  }
+  ASSERT_TRUE(raw.WaitForAcknowledgments(30s).ok());
+  ExpectToTake(reader, {first, last});
+  const ReaderCounters counters = reader.counters();
+  EXPECT_EQ(counters.accepted, 2u);
+  EXPECT_EQ(counters.rejected, 3u);
 }
 
 std::shared_ptr<DdsParticipant> RunParticipant(int domain, const std::string& run_id) {

@@ -23,4 +23,6 @@ inline constexpr int kUndecodable = 176;
 inline constexpr int kUndecodableReplay = 177;
 inline constexpr int kTwoRuns = 178;
 inline constexpr int kTwoClusters = 179;
+inline constexpr int kUndecodableTogether = 180;
+inline constexpr int kFullDisk = 181;
 }  // namespace trackgym::testing::domains

@@ -39,9 +39,10 @@ bool DeserializeMessage(const uint8_t* bytes, size_t size, Message* out,
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, bytes, size);
   payload.length = static_cast<uint32_t>(size);
+  (void)TakeDecodeFailures();  // ones left by a decode elsewhere on this thread
   if (type.deserialize(&payload, out)) return true;
-  std::string failure = TakeDecodeFailure();
-  if (reason != nullptr) *reason = std::move(failure);
+  std::vector<std::string> failures = TakeDecodeFailures();
+  if (reason != nullptr && !failures.empty()) *reason = std::move(failures.back());
   return false;
 }
 

@@ -7,9 +7,10 @@
 // knows the elements are there. This one checks the payload against the
 // message's layout first (cdr_layout.h), catches whatever decoding still
 // throws, and on failure leaves a default-constructed message and records
-// the reason for this thread: Fast DDS 2.9 then drops the sample and fails
-// the take without saying why, so the taker asks TakeDecodeFailure() right
-// after each take on the same thread (TopicReader does).
+// the reason for this thread. Fast DDS 2.9 then drops the sample without
+// saying why and goes on to the next one in the same take, which may return
+// a good sample or none; so the taker asks TakeDecodeFailures() right after
+// each take on the same thread (TopicReader does).
 //
 // Thread-safe: Fast DDS decodes on the thread that takes the sample.
 
@@ -17,14 +18,15 @@
 
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "trackgym/common/cdr_layout.h"
 
 namespace trackgym {
 
-// Why the last guarded decode on this thread failed, and clears it; empty
-// when none failed since the last call.
-std::string TakeDecodeFailure();
+// Why each guarded decode on this thread that failed since the last call
+// failed, oldest first, and clears the list.
+std::vector<std::string> TakeDecodeFailures();
 void RecordDecodeFailure(std::string reason);
 
 template <typename Message, typename Generated>

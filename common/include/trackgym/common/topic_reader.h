@@ -28,6 +28,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "trackgym/common/bounded_queue.h"
 #include "trackgym/common/dds_participant.h"
@@ -145,15 +146,17 @@ class TopicReader {
     while (!queue_.full()) {
       Message message;
       eprosima::fastdds::dds::SampleInfo info;
-      (void)TakeDecodeFailure();  // one left by a decode outside this reader
+      (void)TakeDecodeFailures();  // ones left by a decode outside this reader
       const ReturnCode_t taken = reader_->take_next_sample(&message, &info);
-      // Fast DDS removes a sample that did not decode and returns an error
-      // for it: the next take gets the next sample.
-      if (const std::string failure = TakeDecodeFailure(); !failure.empty()) {
-        Reject("undecodable: " + failure);
+      // Fast DDS removes each sample that does not decode and goes on to the
+      // next in the same take: one take can drop several and still return a
+      // good sample.
+      const std::vector<std::string> failures = TakeDecodeFailures();
+      for (const std::string& failure : failures) Reject("undecodable: " + failure);
+      if (taken != ReturnCode_t::RETCODE_OK) {
+        if (failures.empty()) return;
         continue;
       }
-      if (taken != ReturnCode_t::RETCODE_OK) return;
       if (!info.valid_data) continue;  // dispose / unregister notifications
       const std::string reason = validator_ ? validator_(message) : std::string();
       if (!reason.empty()) {
