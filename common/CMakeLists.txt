@@ -15,6 +15,7 @@ add_library(trackgym_common STATIC
   src/memory_reuse.cc
   src/message_validation.cc
   src/process_status.cc
+  src/record_file.cc
   src/run_directory_lock.cc
   src/status.cc
   src/transport_config.cc

@@ -18,7 +18,8 @@ add_executable(common_tests
   common/deadline_test.cc
   common/durable_file_test.cc
   common/frame_codec_test.cc
-  common/message_validation_test.cc)
+  common/message_validation_test.cc
+  common/record_file_test.cc)
 target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_config GTest::gtest_main)
 target_compile_definitions(common_tests PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 trackgym_strict_warnings(common_tests)

@@ -21,6 +21,7 @@ ClusterTotals ClusterProgress::Totals(double now_s) const {
   for (const auto& [instance, e] : latest_) {
     const msg::ProcessStatus& s = e.status;
     t.dropped_samples += CounterValue(s, "dropped_samples");
+    if (CounterValue(s, "writes_failing") > 0) t.roles_failing_writes.push_back(s.role());
     if (s.role() == "actor") {
       t.env_steps += CounterValue(s, "env_steps");
       if (now_s - e.received_s > kFreshS) continue;
@@ -71,6 +72,13 @@ std::string ClusterProgress::Line(double elapsed_s, double duration_s, const std
                 t.actors > 0 ? std::max(0.0, t.weights_version - t.min_actor_weights_version) : 0.0, restarts.c_str());
   std::string line = buf;
   if (t.dropped_samples > 0) line += "  dropped " + std::to_string(static_cast<long>(t.dropped_samples)) + " samples";
+  if (!t.roles_failing_writes.empty()) {
+    line += "  writes failing:";
+    for (size_t i = 0; i < t.roles_failing_writes.size(); ++i) {
+      line += (i == 0 ? " " : ", ") + t.roles_failing_writes[i];
+    }
+    line += " (see their logs)";
+  }
   return line;
 }
 

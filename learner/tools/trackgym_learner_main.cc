@@ -24,7 +24,8 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
-#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/checkpoint_directory.h"
@@ -34,6 +35,7 @@
 #include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
+#include "trackgym/common/record_file.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/config/trackgym_config.h"
@@ -97,12 +99,11 @@ class LearnerApp : public Application {
         weights_dtype_(config.training.weights_dtype == "float16" ? BlobDtype::kFloat16 : BlobDtype::kFloat32) {
     fs::create_directories(checkpoint_dir_);
     if (!resume || !Resume()) InitialWeights();
-    metrics_.open(run_dir_ + "/metrics.jsonl", std::ios::app);
+    metrics_.emplace(run_dir_ + "/metrics.jsonl");
     const bool new_episodes_file = !fs::exists(run_dir_ + "/episodes.csv");
-    episodes_csv_.open(run_dir_ + "/episodes.csv", std::ios::app);
-    if (!metrics_ || !episodes_csv_) throw std::runtime_error("cannot write metrics into " + run_dir_);
+    episodes_csv_.emplace(run_dir_ + "/episodes.csv");
     if (new_episodes_file) {
-      episodes_csv_ << "time_s,actor,episode_id,return,steps,success,termination,curriculum_level,weights_version\n";
+      episodes_csv_->Append("time_s,actor,episode_id,return,steps,success,termination,curriculum_level,weights_version");
     }
   }
 
@@ -249,10 +250,12 @@ class LearnerApp : public Application {
     while (results_.Take(0ms, &r).ok()) {
       recent_success_.push_back(r.success());
       if (recent_success_.size() > kSuccessWindow) recent_success_.pop_front();
-      episodes_csv_ << Seconds(Clock::now() - start_) << ',' << r.actor_id() << ',' << r.episode_id() << ','
-                    << r.episode_return() << ',' << r.steps() << ',' << (r.success() ? 1 : 0) << ','
-                    << TerminationName(static_cast<Termination>(r.termination())) << ',' << r.curriculum_level()
-                    << ',' << r.weights_version() << '\n';
+      std::ostringstream row;
+      row << Seconds(Clock::now() - start_) << ',' << r.actor_id() << ',' << r.episode_id() << ','
+          << r.episode_return() << ',' << r.steps() << ',' << (r.success() ? 1 : 0) << ','
+          << TerminationName(static_cast<Termination>(r.termination())) << ',' << r.curriculum_level() << ','
+          << r.weights_version();
+      episodes_csv_->Append(row.str());
       ++episodes_;
       if (curriculum_.Observe(r.success(), static_cast<int>(r.curriculum_level()))) {
         spdlog::info("curriculum level {} (after {} episodes)", curriculum_.level(), curriculum_.episodes());
@@ -308,14 +311,33 @@ class LearnerApp : public Application {
         {"bad_batches", static_cast<double>(bad_batches_)},
         {"rejected_batches", static_cast<double>(batches_.counters().rejected)},
         {"dropped_samples",
-         static_cast<double>(batches_.counters().rejected + results_.counters().rejected)}};
+         static_cast<double>(batches_.counters().rejected + results_.counters().rejected)},
+        {"failed_checkpoints", static_cast<double>(failed_checkpoints_)},
+        {"writes_failing", checkpoint_failing_ || records_held_back_ ? 1.0 : 0.0}};
     (void)status_.Write(MakeProcessStatus("learner", "learner", Seconds(now - start_), counters), 500ms);
-    metrics_ << "{\"time_s\":" << Seconds(now - start_);
-    for (const auto& [name, value] : counters) metrics_ << ",\"" << name << "\":" << value;
-    metrics_ << "}\n";
-    metrics_.flush();
-    episodes_csv_.flush();
+    std::ostringstream line;
+    line << "{\"time_s\":" << Seconds(now - start_);
+    for (const auto& [name, value] : counters) line << ",\"" << name << "\":" << value;
+    line << "}";
+    metrics_->Append(line.str());
+    FlushRecords();
     period_ = PeriodStats{};
+  }
+
+  // A full disk holds the run's records back (in memory) until it has room
+  // again; said once when it starts and once when it ends.
+  void FlushRecords() {
+    Status first_failure = Status::Ok();
+    for (RecordFile* file : {&*metrics_, &*episodes_csv_}) {
+      if (Status s = file->Flush(); !s.ok() && first_failure.ok()) first_failure = s;
+    }
+    if (!first_failure.ok() && !records_held_back_) {
+      spdlog::error("{}; the records are kept in memory until there is room", first_failure.ToString());
+    } else if (first_failure.ok() && records_held_back_) {
+      spdlog::info("metrics and episodes written again ({} records dropped while the disk was full)",
+                   metrics_->dropped_records() + episodes_csv_->dropped_records());
+    }
+    records_held_back_ = !first_failure.ok();
   }
 
   void SaveTrainingState() {
@@ -331,9 +353,12 @@ class LearnerApp : public Application {
     const std::string path = checkpoint_dir_ + "/checkpoint-" + std::to_string(learner_.updates());
     if (fs::exists(path)) return;
     if (Status s = learner_.SaveCheckpoint(path); !s.ok()) {
+      ++failed_checkpoints_;
+      checkpoint_failing_ = true;
       spdlog::error("learner checkpoint failed: {}", s.ToString());
       return;
     }
+    checkpoint_failing_ = false;
     SaveTrainingState();
     PruneCheckpoints(checkpoint_dir_, kCheckpointMarker, static_cast<size_t>(config_.training.keep_checkpoints));
     spdlog::info("learner checkpoint {}", path);
@@ -345,8 +370,7 @@ class LearnerApp : public Application {
       PublishWeights();
       Checkpoint();
     }
-    metrics_.flush();
-    episodes_csv_.flush();
+    FlushRecords();
     spdlog::info("learner: {} updates", learner_.updates());
     return 0;
   }
@@ -365,8 +389,11 @@ class LearnerApp : public Application {
   TopicWriter<msg::Curriculum> curriculum_writer_;
   TopicWriter<msg::ProcessStatus> status_;
   BlobDtype weights_dtype_;
-  std::ofstream metrics_;
-  std::ofstream episodes_csv_;
+  std::optional<RecordFile> metrics_;
+  std::optional<RecordFile> episodes_csv_;
+  bool records_held_back_ = false;
+  uint64_t failed_checkpoints_ = 0;
+  bool checkpoint_failing_ = false;  // the newest checkpoint could not be written
   StopToken stop_;
   Clock::time_point start_;
   PeriodStats period_;

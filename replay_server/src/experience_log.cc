@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -82,12 +84,16 @@ Status ExperienceLogWriter::OpenNextSegment() {
   }
   const std::string path = (fs::path(dir_) / SegmentName(next_segment_++)).string();
   file_ = std::fopen(path.c_str(), "ab");
-  if (!file_) return Status::Internal("experience log: cannot open " + path);
+  if (!file_) return Status::Internal("experience log: cannot open " + path + ": " + std::strerror(errno));
   segment_size_ = 0;
   return Status::Ok();
 }
 
 Status ExperienceLogWriter::Append(const msg::Sequence& sequence) {
+  // A segment that could not be opened (a full disk) is tried again.
+  if (!file_) {
+    if (Status s = OpenNextSegment(); !s.ok()) return s;
+  }
   const std::vector<uint8_t> payload = SerializeMessage(sequence);
   char header[kHeader];
   const uint32_t length = static_cast<uint32_t>(payload.size());
@@ -97,7 +103,9 @@ Status ExperienceLogWriter::Append(const msg::Sequence& sequence) {
   std::memcpy(header + 8, &crc, 4);
   if (std::fwrite(header, 1, kHeader, file_) != kHeader ||
       std::fwrite(payload.data(), 1, payload.size(), file_) != payload.size() || std::fflush(file_) != 0) {
-    return Status::Internal("experience log: write failed");
+    const int error = errno;
+    std::clearerr(file_);  // a later append tries again once there is room
+    return Status::Internal(std::string("experience log: write failed: ") + std::strerror(error));
   }
   segment_size_ += kHeader + payload.size();
   ++records_;
@@ -111,8 +119,11 @@ Status ExperienceLogWriter::StartNewSegment(uint64_t* number) {
 }
 
 Status ExperienceLogWriter::Flush() {
+  if (!file_) return Status::Internal("experience log: no open segment");
   if (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0) {
-    return Status::Internal("experience log: flush failed");
+    const int error = errno;
+    std::clearerr(file_);
+    return Status::Internal(std::string("experience log: flush failed: ") + std::strerror(error));
   }
   return Status::Ok();
 }

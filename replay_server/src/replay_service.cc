@@ -124,7 +124,18 @@ void ReplayService::IngestLoop() {
     }
     if (inserted && logged) {
       std::lock_guard<std::mutex> lock(log_mu_);
-      if (Status s = log_->Append(*logged); !s.ok()) spdlog::error("{}", s.ToString());
+      const Status s = log_->Append(*logged);
+      // A full disk fails every append: said at the start, every 1000th and at the end.
+      if (!s.ok()) {
+        ++log_failures_;
+        if (++failing_appends_ == 1 || failing_appends_ % 1000 == 0) {
+          spdlog::error("{} ({} sequences not logged so far; they are in the table)", s.ToString(),
+                        failing_appends_);
+        }
+      } else if (failing_appends_ > 0) {
+        spdlog::info("experience log written again after {} sequences it could not log", failing_appends_);
+        failing_appends_ = 0;
+      }
     }
   }
 }
@@ -180,7 +191,13 @@ void ReplayService::StatusLoop() {
     const auto now = std::chrono::steady_clock::now();
     PublishStatus(std::chrono::duration<double>(now - start).count());
     if (now >= next_checkpoint) {
-      if (Status s = CheckpointNow(); !s.ok()) spdlog::error("replay checkpoint failed: {}", s.ToString());
+      if (Status s = CheckpointNow(); !s.ok()) {
+        ++failed_checkpoints_;
+        checkpoint_failing_ = true;
+        spdlog::error("replay checkpoint failed: {}", s.ToString());
+      } else {
+        checkpoint_failing_ = false;
+      }
       next_checkpoint = After(now, config_.checkpoint_period_s);
     }
   }
@@ -202,7 +219,15 @@ void ReplayService::PublishStatus(double uptime_s) {
   add("clamped_priorities", static_cast<double>(t.clamped_priorities));
   add("batches_sent", static_cast<double>(batches_sent_.load()));
   add("checkpoints", static_cast<double>(checkpoints_written_));
-  if (log_) add("logged", static_cast<double>(log_->records()));
+  bool writes_failing = false;
+  if (log_) {
+    std::lock_guard<std::mutex> lock(log_mu_);
+    add("logged", static_cast<double>(log_->records()));
+    add("log_failures", static_cast<double>(log_failures_));
+    writes_failing = failing_appends_ > 0;
+  }
+  add("failed_checkpoints", static_cast<double>(failed_checkpoints_.load()));
+  add("writes_failing", writes_failing || checkpoint_failing_.load() ? 1.0 : 0.0);
   const ReaderCounters rejected = experience_.counters();
   add("rejected_sequences", static_cast<double>(rejected.rejected));
   for (const auto& [reason, count] : rejected.rejected_by_reason) add("rejected: " + reason, static_cast<double>(count));

@@ -17,6 +17,7 @@
 #include "child_process.h"
 #include "log_guard.h"
 #include "shm_check.h"
+#include "small_disk.h"
 #include "test_domains.h"
 #include "text_file.h"
 #include "trackgym/common/checkpoint_directory.h"
@@ -361,6 +362,97 @@ TEST_F(ClusterTest, AKilledLearnerOrReplayServerIsRestartedFromItsCheckpointAndT
   EXPECT_NE(out.find("replay exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("1 learner, 1 replay restarts"), std::string::npos) << out;
   EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kServerKills), std::vector<std::string>{});
+}
+
+// Every entry of a checkpoint directory is a complete checkpoint: nothing
+// half-written, no temporary directory left.
+std::vector<std::string> IncompleteEntries(const std::string& dir, const std::string& marker) {
+  std::set<std::string> complete;
+  for (const auto& [number, path] : CompleteCheckpoints(dir, marker)) complete.insert(fs::path(path).filename());
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!complete.count(entry.path().filename())) out.push_back(entry.path().filename());
+  }
+  return out;
+}
+
+// Lines of a JSON-lines file that are not one whole object.
+int TornLines(const std::string& path) {
+  std::ifstream in(path);
+  int torn = 0;
+  for (std::string line; std::getline(in, line);) torn += line.empty() || line.front() != '{' || line.back() != '}';
+  return torn;
+}
+
+// The run directory on a disk that fills up mid-run: the checkpoints that
+// cannot be written are left out whole (nothing half-written published, no
+// temporary directory), training goes on and the progress line names the
+// servers that cannot write; once there is room again the checkpoints and
+// the held-back records come back, and the run resumes from its newest
+// complete checkpoint.
+TEST_F(ClusterTest, OnAFullDiskTrainingGoesOnNothingBrokenIsPublishedAndTheRunResumes) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
+  TempDir tmp;
+  const SmallDisk disk(tmp.path() + "/disk", "1g");
+  ASSERT_TRUE(disk.mounted());
+  const std::string run = tmp.path() + "/disk/run";
+  const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+  const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kFullDisk);
+  const auto shm_before = launcher::FastDdsShmFiles();
+  auto train = Launch("train --config " + config + " " + domain +
+                          " --set training.checkpoint_period_s=3 --set replay.checkpoint_period_s=3"
+                          " --set training.evaluation.episodes=0 --actors 1 --duration 300s --run-dir " + run,
+                      tmp.path() + "/train.out");
+  StatusWatcher status(domains::kFullDisk, RunIdOf(run));
+  auto await = [&](auto&& done, std::chrono::seconds timeout) { return status.Await(done, timeout); };
+  auto counter = [&](const std::string& role, const std::string& name) { return status.RoleCounter(role, name); };
+  const auto train_out = [&] { return ReadTextFile(tmp.path() + "/train.out"); };
+  const std::string learner_dir = run + "/checkpoints", replay_dir = run + "/replay_checkpoints";
+  ASSERT_TRUE(await([&] {
+    return counter("learner", "updates") >= 10 && !CompleteCheckpoints(learner_dir, "MANIFEST").empty() &&
+           !CompleteCheckpoints(replay_dir, "DONE").empty();
+  }, 150s)) << train_out();
+
+  disk.Fill();
+  const double updates_when_full = counter("learner", "updates");
+  ASSERT_TRUE(await([&] {
+    return counter("learner", "failed_checkpoints") >= 2 && counter("replay", "failed_checkpoints") >= 2 &&
+           counter("learner", "writes_failing") == 1 && counter("replay", "writes_failing") == 1 &&
+           counter("learner", "updates") > updates_when_full + 10;
+  }, 120s)) << train_out();
+  EXPECT_TRUE(PollUntil([&] { return train_out().find("writes failing: learner, replay") != std::string::npos; },
+                        60s))
+      << train_out();
+  EXPECT_EQ(IncompleteEntries(learner_dir, "MANIFEST"), std::vector<std::string>{});
+  EXPECT_EQ(IncompleteEntries(replay_dir, "DONE"), std::vector<std::string>{});
+  EXPECT_EQ(TornLines(run + "/metrics.jsonl"), 0);
+
+  disk.Unfill();
+  const uint64_t learner_newest = CompleteCheckpoints(learner_dir, "MANIFEST").back().first;
+  const uint64_t replay_newest = CompleteCheckpoints(replay_dir, "DONE").back().first;
+  ASSERT_TRUE(await([&] {
+    return counter("learner", "writes_failing") == 0 && counter("replay", "writes_failing") == 0 &&
+           CompleteCheckpoints(learner_dir, "MANIFEST").back().first > learner_newest &&
+           CompleteCheckpoints(replay_dir, "DONE").back().first > replay_newest;
+  }, 60s)) << train_out() << ReadTextFile(run + "/logs/replay.log");
+  // The records held back while the disk was full are written, whole.
+  EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates_when_full + 10);
+  EXPECT_EQ(TornLines(run + "/metrics.jsonl"), 0);
+
+  train->Signal(SIGINT);
+  const auto code = train->Wait(180s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << train_out();
+  const auto newest = CompleteCheckpoints(learner_dir, "MANIFEST").back().second;
+  auto resumed = Launch("train --resume " + run + " " + domain + " --actors 1 --duration 20s",
+                        tmp.path() + "/resume.out");
+  const auto resumed_code = resumed->Wait(180s);
+  ASSERT_TRUE(resumed_code.has_value());
+  EXPECT_EQ(*resumed_code, 0) << ReadTextFile(tmp.path() + "/resume.out");
+  const std::string learner_log = ReadTextFile(run + "/logs/learner.log");
+  EXPECT_NE(learner_log.find("resumed from " + newest + " "), std::string::npos) << learner_log;
+  EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kFullDisk), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 #pragma once
 // SmallDisk: a tmpfs of a given size mounted at a directory for as long as
 // it lives, to test what a full disk does (root only: mounted() is false
-// otherwise, and the test skips). Header-only.
+// otherwise, and the test skips), which can be filled up and emptied again.
+// Header-only.
 
 #include <sys/mount.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace trackgym::testing {
@@ -23,6 +25,15 @@ class SmallDisk {
   SmallDisk& operator=(const SmallDisk&) = delete;
 
   bool mounted() const { return mounted_; }
+  // Takes all the space left with a file ("filler"), to the last page.
+  void Fill() const {
+    std::ofstream filler(path_ + "/filler", std::ios::binary | std::ios::app);
+    const std::string chunk(4096, 'f');
+    while (filler.write(chunk.data(), static_cast<std::streamsize>(chunk.size())).flush()) {
+    }
+  }
+  // Gives back what Fill() took.
+  void Unfill() const { std::filesystem::remove(path_ + "/filler"); }
   // Frees space (or takes it away) without unmounting.
   bool Resize(const std::string& size) {
     return ::mount("tmpfs", path_.c_str(), "tmpfs", MS_REMOUNT, ("size=" + size).c_str()) == 0;

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace trackgym::launcher {
 
@@ -26,6 +27,7 @@ struct ClusterTotals {
   double priority_updates = 0;
   int actors = 0;               // actors heard from within the last 5 s
   double dropped_samples = 0;   // invalid or undecodable samples, all processes
+  std::vector<std::string> roles_failing_writes;  // whose newest checkpoint or record write failed
 };
 
 class ClusterProgress {
@@ -34,7 +36,8 @@ class ClusterProgress {
   ClusterTotals Totals(double now_s) const;
   // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ...  restarts 1 (actor 1)",
   // then "  dropped N samples" once any process dropped an invalid or
-  // undecodable sample.
+  // undecodable sample, and "  writes failing: learner, replay (see their
+  // logs)" while a server cannot write its checkpoints or records.
   std::string Line(double elapsed_s, double duration_s, const std::string& restarts, double now_s) const;
 
  private:

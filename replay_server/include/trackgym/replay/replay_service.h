@@ -65,10 +65,14 @@ class ReplayService {
   TopicWriter<msg::ProcessStatus> status_;
   std::mutex log_mu_;  // guards log_: appended by the ingest thread, a new segment at every checkpoint
   std::unique_ptr<ExperienceLogWriter> log_;
+  uint64_t log_failures_ = 0;     // guarded by log_mu_: appends that failed
+  uint64_t failing_appends_ = 0;  // guarded by log_mu_: failed appends since the last good one
   StopToken stop_;
   std::vector<std::thread> threads_;
   std::mutex checkpoint_mu_;
   uint64_t checkpoints_written_ = 0;
+  std::atomic<uint64_t> failed_checkpoints_{0};  // periodic ones that could not be written
+  std::atomic<bool> checkpoint_failing_{false};  // the newest periodic one failed
   std::atomic<uint64_t> batches_sent_{0};
   std::atomic<uint64_t> rejected_updates_{0};
 };
