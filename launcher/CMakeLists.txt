@@ -5,6 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(trackgym_launcher STATIC
   src/checkpoint_evaluator.cc
   src/cluster_progress.cc
+  src/crash_loop_detector.cc
   src/experiment_report.cc
   src/experiment_runner.cc
   src/experiment_spec.cc

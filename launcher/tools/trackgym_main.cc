@@ -49,6 +49,7 @@
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/launcher/checkpoint_evaluator.h"
 #include "trackgym/launcher/cluster_progress.h"
+#include "trackgym/launcher/crash_loop_detector.h"
 #include "trackgym/launcher/experiment_runner.h"
 #include "trackgym/launcher/learning_curves.h"
 #include "trackgym/launcher/policy_evaluation.h"
@@ -93,8 +94,10 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   if (Status s = ReplaceFileAtomically(path, text); !s.ok()) throw std::runtime_error(s.message());
 }
 
-// A server that keeps dying has a cause that restarting will not fix.
-constexpr int kMaxServerRestarts = 5;
+// A server that keeps dying has a cause that restarting will not fix: five
+// exits of one within ten minutes end the run (one killed now and then does not).
+constexpr int kCrashLoopExits = 5;
+constexpr std::chrono::minutes kCrashLoopWindow{10};
 
 std::vector<std::string> WithFlag(std::vector<std::string> argv, const std::string& flag) {
   if (!flag.empty()) argv.push_back(flag);
@@ -309,10 +312,10 @@ class TrainApp : public Application {
       }
       for (const ChildExit& e : supervisor_.Poll()) {
         if (e.restarted && (e.name == "learner" || e.name == "replay") &&
-            supervisor_.RestartsByRole()[e.name] >= kMaxServerRestarts) {
+            crash_loops_.RecordExit(e.name, Clock::now())) {
           if (tty) std::printf("\n");
-          spdlog::error("{} exited with code {} after {} restarts; stopping the run (see {}/logs/{}.log)", e.name,
-                        e.code, kMaxServerRestarts, run_dir_, e.name);
+          spdlog::error("{} exited with code {}, its {}th exit within {} minutes; stopping the run (see {}/logs/{}.log)",
+                        e.name, e.code, kCrashLoopExits, kCrashLoopWindow.count(), run_dir_, e.name);
           return 1;
         }
         if (e.restarted) {
@@ -333,7 +336,10 @@ class TrainApp : public Application {
       }
       if (supervisor_.restarts() != restarts_written) {
         restarts_written = supervisor_.restarts();
-        WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
+        // Mid-run (a full disk, say) the old table stays; the run goes on.
+        if (Status s = ReplaceFileAtomically(run_dir_ + "/processes", supervisor_.Table()); !s.ok()) {
+          spdlog::error("{}", s.ToString());
+        }
       }
       if (Now() >= duration_s_) break;
       const auto since = Clock::now() - last_line;
@@ -431,6 +437,7 @@ class TrainApp : public Application {
   std::shared_ptr<DdsParticipant> participant_;
   std::unique_ptr<TopicReader<msg::ProcessStatus>> status_;
   ProcessSupervisor supervisor_;
+  CrashLoopDetector crash_loops_{kCrashLoopExits, kCrashLoopWindow};
   ClusterProgress progress_;
   StopToken stop_;
   std::unique_ptr<CheckpointEvaluator> evaluator_;

@@ -17,6 +17,7 @@
 #include "trackgym/common/poll_until.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/launcher/cluster_progress.h"
+#include "trackgym/launcher/crash_loop_detector.h"
 #include "trackgym/launcher/learning_curves.h"
 #include "trackgym/launcher/process_supervisor.h"
 #include "trackgym/launcher/shm_janitor.h"
@@ -120,6 +121,19 @@ TEST(ClusterProgressTest, TheLineCountsTheSamplesEveryProcessDroppedOnceThereAre
   EXPECT_NE(line.find("  dropped 6 samples"), std::string::npos) << line;
 }
 
+TEST(ClusterProgressTest, TheLineNamesTheServersThatCannotWriteWhileTheyCannot) {
+  ClusterProgress progress;
+  progress.Observe(MakeProcessStatus("learner", "learner", 5, {{"updates", 9}, {"writes_failing", 0}}), 5);
+  progress.Observe(MakeProcessStatus("replay", "replay-1", 5, {{"items", 40}, {"writes_failing", 1}}), 5);
+  EXPECT_NE(progress.Line(5, 60, "0", 5).find("  writes failing: replay (see their logs)"), std::string::npos);
+  progress.Observe(MakeProcessStatus("learner", "learner", 6, {{"updates", 10}, {"writes_failing", 1}}), 6);
+  EXPECT_NE(progress.Line(6, 60, "0", 6).find("  writes failing: learner, replay (see their logs)"),
+            std::string::npos);
+  progress.Observe(MakeProcessStatus("learner", "learner", 7, {{"updates", 11}, {"writes_failing", 0}}), 7);
+  progress.Observe(MakeProcessStatus("replay", "replay-1", 7, {{"items", 41}, {"writes_failing", 0}}), 7);
+  EXPECT_EQ(progress.Line(7, 60, "0", 7).find("writes failing"), std::string::npos);
+}
+
 TEST(LearningCurvesTest, MovingAverageUsesTheLastWindowValues) {
   EXPECT_EQ(MovingAverage({1, 2, 3, 4, 5}, 2), (std::vector<double>{1, 1.5, 2.5, 3.5, 4.5}));
   EXPECT_EQ(MovingAverage({4}, 100), (std::vector<double>{4}));
@@ -152,6 +166,24 @@ TEST(LearningCurvesTest, ReadsEpisodesSkippingMalformedLinesAndPlotsBothCurves) 
   }
   EXPECT_FALSE(PlotLearningCurves({}, dir.path()).ok());
   EXPECT_EQ(ReadEpisodes(dir.path() + "/missing.csv", &rows).code(), StatusCode::kNotFound);
+}
+
+TEST(CrashLoopDetectorTest, FiveExitsWithinTenMinutesAreACrashLoop) {
+  CrashLoopDetector detector(5, std::chrono::minutes(10));
+  const auto t0 = CrashLoopDetector::Clock::now();
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(detector.RecordExit("learner", t0 + i * 2min));
+  EXPECT_FALSE(detector.RecordExit("replay", t0 + 8min)) << "another role's exits count apart";
+  EXPECT_TRUE(detector.RecordExit("learner", t0 + 9min));
+}
+
+TEST(CrashLoopDetectorTest, AServerKilledEveryFewMinutesIsNeverOne) {
+  CrashLoopDetector detector(5, std::chrono::minutes(10));
+  const auto t0 = CrashLoopDetector::Clock::now();
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_FALSE(detector.RecordExit("learner", t0 + i * 150s)) << "exit " << i;
+  }
+  // One more soon after: with the last four, five within ten minutes.
+  EXPECT_TRUE(detector.RecordExit("learner", t0 + 29 * 150s + 1s));
 }
 
 TEST(ShmJanitorTest, RemovesOnlyNewFilesThatNoProcessHoldsOpen) {
