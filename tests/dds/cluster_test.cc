@@ -9,6 +9,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -25,6 +26,7 @@
 #include "trackgym/common/poll_until.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/run_directory_lock.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/shm_janitor.h"
@@ -376,6 +378,12 @@ std::vector<std::string> IncompleteEntries(const std::string& dir, const std::st
   return out;
 }
 
+// The number right after the first `prefix` in `text`; -1 if there is none.
+double NumberAfter(const std::string& text, const std::string& prefix) {
+  const size_t at = text.find(prefix);
+  return at == std::string::npos ? -1 : std::atof(text.c_str() + at + prefix.size());
+}
+
 // Lines of a JSON-lines file that are not one whole object.
 int TornLines(const std::string& path) {
   std::ifstream in(path);
@@ -453,6 +461,68 @@ TEST_F(ClusterTest, OnAFullDiskTrainingGoesOnNothingBrokenIsPublishedAndTheRunRe
   EXPECT_NE(learner_log.find("resumed from " + newest + " "), std::string::npos) << learner_log;
   EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kFullDisk), std::vector<std::string>{});
+}
+
+// The launcher SIGKILLed mid-run (a closed terminal, an OOM kill): a second
+// launcher on the run directory is refused while any process of the run
+// lives; the children stop in order on their own with final checkpoints
+// that hold every update and every sequence they had; --resume continues
+// from there.
+TEST_F(ClusterTest, AKilledLauncherLeavesFinalCheckpointsAndTheRunDirectoryBusyUntilItsChildrenAreGone) {
+  TempDir tmp;
+  const std::string run = tmp.path() + "/run";
+  const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+  const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kKilledLauncher);
+  const auto shm_before = launcher::FastDdsShmFiles();
+  // Checkpoints only at the stop: whatever is on disk afterwards is the final one.
+  auto train = Launch("train --config " + config + " " + domain +
+                          " --set training.checkpoint_period_s=3600 --set replay.checkpoint_period_s=3600"
+                          " --set training.evaluation.episodes=0 --actors 1 --duration 300s --run-dir " + run,
+                      tmp.path() + "/train.out");
+  StatusWatcher status(domains::kKilledLauncher, RunIdOf(run));
+  auto counter = [&](const std::string& role, const std::string& name) { return status.RoleCounter(role, name); };
+  ASSERT_TRUE(status.Await([&] { return counter("learner", "updates") >= 20 && counter("replay", "inserts") > 0; },
+                           150s))
+      << ReadTextFile(tmp.path() + "/train.out");
+
+  auto second = Launch("train --resume " + run + " " + domain + " --actors 1 --duration 20s",
+                       tmp.path() + "/second.out");
+  const auto second_code = second->Wait(60s);
+  ASSERT_TRUE(second_code.has_value());
+  const std::string second_out = ReadTextFile(tmp.path() + "/second.out");
+  EXPECT_NE(*second_code, 0) << second_out;
+  EXPECT_NE(second_out.find(run + " is in use by another run (pid " + std::to_string(train->pid())),
+            std::string::npos)
+      << second_out;
+
+  const auto children = ReadProcesses(run + "/processes");
+  ASSERT_EQ(children.size(), 3u);
+  train->Signal(SIGKILL);
+  ASSERT_TRUE(train->Wait(30s).has_value());
+  // Their newest heartbeats before they stopped: what the final checkpoints must hold.
+  (void)status.Await([] { return false; }, 3s);
+  const double updates = counter("learner", "updates");
+  const double items = counter("replay", "items");
+  ASSERT_TRUE(RunDirectoryLock::WaitUntilFree(run, 180s).ok());
+  for (const auto& [name, pid] : children) EXPECT_FALSE(Alive(pid)) << name;
+  const auto learner_checkpoints = CompleteCheckpoints(run + "/checkpoints", "MANIFEST");
+  ASSERT_EQ(learner_checkpoints.size(), 1u);
+  EXPECT_GE(static_cast<double>(learner_checkpoints.back().first), updates);
+  ASSERT_EQ(CompleteCheckpoints(run + "/replay_checkpoints", "DONE").size(), 1u);
+  const std::string replay_log = ReadTextFile(run + "/logs/replay.log");
+  const double checkpointed_items =
+      NumberAfter(replay_log, "replay checkpoint " + run + "/replay_checkpoints/checkpoint-1 (");
+  EXPECT_GE(checkpointed_items, items) << replay_log;
+
+  auto resumed = Launch("train --resume " + run + " " + domain + " --actors 1 --duration 20s",
+                        tmp.path() + "/resume.out");
+  const auto resumed_code = resumed->Wait(180s);
+  ASSERT_TRUE(resumed_code.has_value());
+  EXPECT_EQ(*resumed_code, 0) << ReadTextFile(tmp.path() + "/resume.out");
+  EXPECT_NE(ReadTextFile(run + "/logs/learner.log").find("resumed from " + learner_checkpoints.back().second + " "),
+            std::string::npos);
+  EXPECT_EQ(NumberAfter(ReadTextFile(run + "/logs/replay.log"), "restored "), checkpointed_items);
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kKilledLauncher), std::vector<std::string>{});
 }
 
 }  // namespace

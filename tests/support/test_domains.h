@@ -25,4 +25,5 @@ inline constexpr int kTwoRuns = 178;
 inline constexpr int kTwoClusters = 179;
 inline constexpr int kUndecodableTogether = 180;
 inline constexpr int kFullDisk = 181;
+inline constexpr int kKilledLauncher = 182;
 }  // namespace trackgym::testing::domains
