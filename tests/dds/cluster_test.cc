@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "child_process.h"
 #include "log_guard.h"
@@ -169,7 +170,11 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   }, 90s)) << ReadTextFile(tmp.path() + "/train.out");
   const auto all = ReadProcesses(run + "/processes");
 
-  // Ctrl-C: everything stops in order, exit 0, nothing left behind.
+  // Ctrl-C twice (an impatient user): the stop hurries but stays orderly,
+  // exit 0, final checkpoints, nothing left behind.
+  const double updates_at_stop = counter("learner", "updates");
+  train->Signal(SIGINT);
+  std::this_thread::sleep_for(200ms);
   train->Signal(SIGINT);
   const auto code = train->Wait(180s);
   ASSERT_TRUE(code.has_value());
@@ -180,6 +185,7 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string out = ReadTextFile(tmp.path() + "/train.out");
   EXPECT_NE(out.find("actor-0 exited with code 137; restarting it"), std::string::npos) << out;
   EXPECT_NE(out.find("1 actor restarts"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopping sooner"), std::string::npos) << out;
   for (const char* file : {"config.yaml", "metrics.jsonl", "episodes.csv", "reward.png", "success.png",
                            "logs/learner.log", "logs/replay.log", "logs/actor-1.log"}) {
     EXPECT_TRUE(fs::exists(run + "/" + file)) << file;
@@ -187,8 +193,9 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_FALSE(fs::exists(run + "/processes"));
   const double updates = LastMetric(run + "/metrics.jsonl", "updates");
   EXPECT_GT(updates, 10);
-  ASSERT_TRUE(fs::exists(run + "/checkpoints"));
-  EXPECT_FALSE(fs::is_empty(run + "/checkpoints"));
+  const auto final_checkpoints = CompleteCheckpoints(run + "/checkpoints", "MANIFEST");
+  ASSERT_FALSE(final_checkpoints.empty());
+  EXPECT_GE(static_cast<double>(final_checkpoints.back().first), updates_at_stop) << "the final checkpoint";
   EXPECT_FALSE(fs::is_empty(run + "/replay_checkpoints"));
   // The final checkpoint was evaluated and kept as the best so far.
   const auto lines = [](const std::string& text) { return std::count(text.begin(), text.end(), '\n'); };
