@@ -54,20 +54,22 @@ bool IsPortFileOfAnotherDomain(const std::string& name, int domain) {
 
 }  // namespace
 
-std::set<std::string> OrphanedShmFiles(const std::set<std::string>& before, const std::string& shm_dir, int domain) {
+std::set<std::string> OrphanedShmFiles(const std::set<std::string>& before, const std::string& shm_dir, int domain,
+                                       ShmScope scope) {
   const std::set<std::string> used = ShmInUse(shm_dir);
   std::set<std::string> orphaned;
   for (const std::string& name : FastDdsShmFiles(shm_dir)) {
     if (before.count(name) || used.count(name)) continue;
     if (domain >= 0 && IsPortFileOfAnotherDomain(name, domain)) continue;
+    if (scope == ShmScope::kDataSegmentsOnly && name.find("fastrtps_port") != std::string::npos) continue;
     orphaned.insert(name);
   }
   return orphaned;
 }
 
-int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir, int domain) {
+int RemoveOrphanedShm(const std::set<std::string>& before, const std::string& shm_dir, int domain, ShmScope scope) {
   int removed = 0;
-  for (const std::string& name : OrphanedShmFiles(before, shm_dir, domain)) {
+  for (const std::string& name : OrphanedShmFiles(before, shm_dir, domain, scope)) {
     std::error_code ec;
     if (fs::remove(fs::path(shm_dir) / name, ec)) ++removed;
   }

@@ -321,8 +321,9 @@ class TrainApp : public Application {
         if (e.restarted) {
           if (tty) std::printf("\n");
           spdlog::warn("{} exited with code {}; restarting it", e.name, e.code);
-          // Its shared-memory files, before its successor opens the same ports.
-          RemoveOrphanedShm(shm_before_, "/dev/shm", config_.transport.domain_id);
+          // Its data segments; its ports are the live processes' business
+          // (see ShmScope) and Fast DDS replaces them when its successor opens them.
+          RemoveOrphanedShm(shm_before_, "/dev/shm", config_.transport.domain_id, ShmScope::kDataSegmentsOnly);
         } else if (e.name == "learner" && e.code == 0) {
           if (tty) std::printf("\n");
           spdlog::info("learner finished (training.max_updates or training.max_episodes reached)");

@@ -210,6 +210,11 @@ TEST(ShmJanitorTest, RemovesOnlyNewFilesThatNoProcessHoldsOpen) {
   touch("sem.fastrtps_port47662_mutex");
   touch("fastrtps_port47662");
   EXPECT_EQ(OrphanedShmFiles(before, dir.path(), 0), (std::set<std::string>{"fastrtps_in_use", "fastrtps_port7413"}));
+  // During a run: a dead process's data segment, never a port file.
+  touch("sem.fastrtps_port7413_mutex");
+  touch("fastrtps_port7413_el");
+  EXPECT_EQ(OrphanedShmFiles(before, dir.path(), 0, ShmScope::kDataSegmentsOnly),
+            (std::set<std::string>{"fastrtps_in_use"}));
 }
 
 }  // namespace
