@@ -2,6 +2,7 @@
 # rate limiter, checkpoints) — testable without DDS.
 add_library(trackgym_replay STATIC
   src/experience_log.cc
+  src/log_feeder.cc
   src/prioritized_sampler.cc
   src/rate_limiter.cc
   src/replay_service.cc

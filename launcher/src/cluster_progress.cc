@@ -43,6 +43,8 @@ ClusterTotals ClusterProgress::Totals(double now_s) const {
     } else if (s.role() == "replay") {
       t.replay_items = CounterValue(s, "items");
       t.priority_updates = CounterValue(s, "priority_updates");
+      t.log_fed = CounterValue(s, "log_fed", -1);
+      t.log_epoch = CounterValue(s, "log_epoch");
     }
   }
   return t;
@@ -72,6 +74,10 @@ std::string ClusterProgress::Line(double elapsed_s, double duration_s, const std
                 t.actors > 0 ? std::max(0.0, t.weights_version - t.min_actor_weights_version) : 0.0, restarts.c_str());
   std::string line = buf;
   if (t.dropped_samples > 0) line += "  dropped " + std::to_string(static_cast<long>(t.dropped_samples)) + " samples";
+  if (t.log_fed >= 0) {
+    line += "  log round " + std::to_string(static_cast<long>(t.log_epoch)) + " (" +
+            std::to_string(static_cast<long>(t.log_fed)) + " fed)";
+  }
   if (!t.roles_failing_writes.empty()) {
     line += "  writes failing:";
     for (size_t i = 0; i < t.roles_failing_writes.size(); ++i) {

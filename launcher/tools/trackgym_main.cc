@@ -39,6 +39,7 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/checkpoint_directory.h"
+#include "trackgym/common/config_error.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/message_validation.h"
@@ -57,6 +58,7 @@
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/replay/experience_log.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -130,12 +132,14 @@ std::string ResolveCheckpoint(const std::string& given) {
 struct TrainOptions {
   std::string config_path = "configs/basic.yaml";
   std::vector<std::string> overrides;
-  int actors = 0;  // 0: one per core (the rate limiter keeps them from starving the learner)
+  std::optional<int> actors;  // default: one per core (the rate limiter keeps them from starving the learner)
   std::string duration = "60m";
   std::string run_dir;
   std::string resume;
   std::optional<uint64_t> seed;
   std::string init_from;
+  std::string from_log;
+  bool log_experience = false;
 };
 
 // --seed and --init-from as config overrides, before the user's own --set.
@@ -147,6 +151,12 @@ std::vector<std::string> CommandLineOverrides(const TrainOptions& options) {
   }
   if (!options.init_from.empty()) {
     overrides.push_back("training.init_from=" + fs::absolute(ResolveCheckpoint(options.init_from)).string());
+  }
+  if (!options.from_log.empty()) {
+    if (replay::LogSegments(options.from_log).empty()) {
+      throw ConfigError("--from-log", options.from_log, "no experience-log segment there (segment-*.log)");
+    }
+    overrides.push_back("replay.feed_log_dir=" + fs::absolute(options.from_log).string());
   }
   overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
   return overrides;
@@ -187,12 +197,13 @@ class TrainApp : public Application {
     if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
     if (config_.replay.log_dir.empty()) {
       // A recovery log: a restarted replay server replays what arrived
-      // after its checkpoint; pruned to what the checkpoints do not hold.
+      // after its checkpoint; pruned to what the checkpoints do not hold,
+      // unless the whole stream is wanted (--log-experience).
       config_.replay.log_dir = run_dir_ + "/experience_log";
-      config_.replay.log_prune = true;
+      config_.replay.log_prune = !options.log_experience;
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    actors_ = options.actors > 0 ? options.actors : cores;
+    actors_ = options.actors.value_or(cores);
     fs::create_directories(run_dir_ + "/logs");
     config_path_ = run_dir_ + "/config.yaml";
     WriteFileAtomically(config_path_, ConfigToYaml(config_));
@@ -599,8 +610,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   train_cmd->add_option("--set", train.overrides, "override a config key, e.g. --set learner.learning_rate=3e-4");
-  train_cmd->add_option("--actors", train.actors, "actor processes (default: one per core)")
-      ->check(CLI::Range(1, 256));
+  train_cmd->add_option("--actors", train.actors, "actor processes (default: one per core; 0 with --from-log)")
+      ->check(CLI::Range(0, 256));
   train_cmd->add_option("--duration", train.duration, "wall-clock time: 90s, 30m, 1h30m")
       ->capture_default_str()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
@@ -610,6 +621,14 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--init-from", train.init_from,
                         "start from the network weights of this checkpoint, or of the newest one in this run "
                         "directory or best/ (transfer: optimizer, replay and counters start afresh)")
+      ->excludes("--resume");
+  train_cmd->add_option("--from-log", train.from_log,
+                        "also feed this experience log into the replay table, at the rate limiter's pace, over "
+                        "and over (replay.feed_epochs; 0: until the run ends); with --actors 0 it is the only data")
+      ->excludes("--resume");
+  train_cmd->add_flag("--log-experience", train.log_experience,
+                      "keep the run's whole experience log (DIR/experience_log), for --from-log and trackgym play; "
+                      "by default it holds only what the replay checkpoints do not")
       ->excludes("--resume");
   train_cmd->add_option("--seed", train.seed,
                         "seed of the whole run (network initialisation, the actors' episodes and exploration, "

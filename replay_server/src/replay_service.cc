@@ -29,6 +29,7 @@ void ReplayConfig::Validate() const {
   ConfigCheck(max_credits_per_learner >= 1 && max_credits_per_learner <= 64, "max_credits_per_learner",
               std::to_string(max_credits_per_learner), "must be in [1, 64]");
   ConfigCheck(log_segment_mb >= 1, "log_segment_mb", std::to_string(log_segment_mb), "must be >= 1");
+  ConfigCheck(feed_epochs >= 0, "feed_epochs", std::to_string(feed_epochs), "must be >= 0 (0: until the run ends)");
 }
 
 namespace {
@@ -79,6 +80,9 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
   if (!config_.log_dir.empty()) {
     log_ = std::make_unique<ExperienceLogWriter>(config_.log_dir, uint64_t(config_.log_segment_mb) << 20);
   }
+  if (!config_.feed_log_dir.empty()) {
+    feeder_ = std::make_unique<LogFeeder>(config_.feed_log_dir, config_.feed_epochs, table_, model);
+  }
   if (!config_.checkpoint_dir.empty()) {
     const auto found = CompleteCheckpoints(config_.checkpoint_dir, kCheckpointMarker);
     if (!found.empty()) checkpoints_written_ = found.back().first;
@@ -92,10 +96,25 @@ void ReplayService::Start() {
   threads_.emplace_back([this] { ServeLoop(); });
   threads_.emplace_back([this] { PriorityLoop(); });
   threads_.emplace_back([this] { StatusLoop(); });
+  if (feeder_) threads_.emplace_back([this] { FeedLoop(); });
+}
+
+void ReplayService::FeedLoop() {
+  spdlog::info("feeding the experience log {} ({})", config_.feed_log_dir,
+               config_.feed_epochs == 0 ? std::string("until the run ends")
+                                        : std::to_string(config_.feed_epochs) + " rounds");
+  const Status s = feeder_->Run();
+  const LogFeeder::Position p = feeder_->position();
+  if (!s.ok()) {
+    spdlog::error("experience log feed: {}", s.ToString());
+  } else {
+    spdlog::info("experience log feed ended in round {}: {} sequences fed, {} skipped", p.epoch, p.fed, p.skipped);
+  }
 }
 
 void ReplayService::Stop() {
   stop_.Stop();
+  if (feeder_) feeder_->Stop();
   experience_.Close();
   requests_.Close();
   priorities_.Close();
@@ -227,6 +246,13 @@ void ReplayService::PublishStatus(double uptime_s) {
     writes_failing = failing_appends_ > 0;
   }
   add("failed_checkpoints", static_cast<double>(failed_checkpoints_.load()));
+  if (feeder_) {
+    const LogFeeder::Position p = feeder_->position();
+    add("log_fed", static_cast<double>(p.fed));
+    add("log_epoch", static_cast<double>(p.epoch));
+    add("log_records_per_epoch", static_cast<double>(p.records_per_epoch));
+    add("log_skipped", static_cast<double>(p.skipped));
+  }
   add("writes_failing", writes_failing || checkpoint_failing_.load() ? 1.0 : 0.0);
   const ReaderCounters rejected = experience_.counters();
   add("rejected_sequences", static_cast<double>(rejected.rejected));

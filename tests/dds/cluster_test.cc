@@ -31,6 +31,7 @@
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/shm_janitor.h"
+#include "trackgym/replay/experience_log.h"
 
 namespace trackgym::testing {
 namespace {
@@ -530,6 +531,62 @@ TEST_F(ClusterTest, AKilledLauncherLeavesFinalCheckpointsAndTheRunDirectoryBusyU
             std::string::npos);
   EXPECT_EQ(NumberAfter(ReadTextFile(run + "/logs/replay.log"), "restored "), checkpointed_items);
   EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kKilledLauncher), std::vector<std::string>{});
+}
+
+// Logged experience as a stream: a run that keeps its whole experience log
+// (--log-experience), then a run that trains from that log alone
+// (--from-log, --actors 0). The log is fed at the rate limiter's pace,
+// round after round, so the learner never waits for actors that are not
+// there: its updates keep rising into the log's second round, and its
+// checkpoint evaluates.
+TEST_F(ClusterTest, TrainsFromALoggedStreamAloneWithoutStalling) {
+  TempDir tmp;
+  const std::string config = std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml";
+  const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kFromLog);
+  auto refused = Launch("train --config " + config + " " + domain + " --from-log " + tmp.path() +
+                            "/nothing --actors 0 --duration 10s --run-dir " + tmp.path() + "/refused",
+                        tmp.path() + "/refused.out");
+  EXPECT_EQ(refused->Wait(60s), 2);
+  EXPECT_NE(ReadTextFile(tmp.path() + "/refused.out").find(tmp.path() + "/nothing"), std::string::npos);
+
+  const std::string logged = tmp.path() + "/logged";
+  auto first = Launch("train --config " + config + " " + domain +
+                          " --set training.evaluation.episodes=0 --log-experience --actors 1 --duration 15s --run-dir " +
+                          logged,
+                      tmp.path() + "/first.out");
+  ASSERT_EQ(first->Wait(180s), 0) << ReadTextFile(tmp.path() + "/first.out");
+  uint64_t logged_records = 0;
+  replay::LogReadReport report;
+  ASSERT_TRUE(replay::ReadExperienceLog(logged + "/experience_log", [&](msg::Sequence&&) {
+    ++logged_records;
+    return true;
+  }, &report).ok());
+  ASSERT_GT(logged_records, 100u) << "--log-experience keeps the whole log";
+
+  const std::string run = tmp.path() + "/from_log";
+  auto train = Launch("train --config " + config + " " + domain + " --from-log " + logged +
+                          "/experience_log --actors 0 --duration 300s --run-dir " + run,
+                      tmp.path() + "/train.out");
+  StatusWatcher status(domains::kFromLog, RunIdOf(run));
+  auto counter = [&](const std::string& role, const std::string& name) { return status.RoleCounter(role, name); };
+  const auto train_out = [&] { return ReadTextFile(tmp.path() + "/train.out"); };
+  ASSERT_TRUE(status.Await([&] { return counter("learner", "updates") >= 20 && counter("replay", "log_fed") > 0; },
+                           120s))
+      << train_out();
+  const double updates_in_round_one = counter("learner", "updates");
+  ASSERT_TRUE(status.Await([&] {
+    return counter("replay", "log_epoch") >= 2 && counter("learner", "updates") > updates_in_round_one + 50;
+  }, 120s)) << train_out() << ReadTextFile(run + "/logs/replay.log");
+  EXPECT_EQ(counter("replay", "log_records_per_epoch"), static_cast<double>(logged_records));
+  EXPECT_EQ(counter("replay", "log_skipped"), 0);
+  EXPECT_EQ(status.by_instance().size(), 2u) << "a replay server and a learner, no actor";
+
+  train->Signal(SIGINT);
+  const auto code = train->Wait(180s);
+  ASSERT_TRUE(code.has_value());
+  const std::string out = train_out();
+  EXPECT_EQ(*code, 0) << out;
+  EXPECT_FALSE(CompleteCheckpoints(run + "/best", "MANIFEST").empty()) << "the final checkpoint was evaluated";
 }
 
 }  // namespace

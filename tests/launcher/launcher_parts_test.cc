@@ -134,6 +134,15 @@ TEST(ClusterProgressTest, TheLineNamesTheServersThatCannotWriteWhileTheyCannot) 
   EXPECT_EQ(progress.Line(7, 60, "0", 7).find("writes failing"), std::string::npos);
 }
 
+TEST(ClusterProgressTest, TheLineShowsTheLogsRoundAndSequencesFedOnlyWhenALogIsFed) {
+  ClusterProgress progress;
+  progress.Observe(MakeProcessStatus("replay", "replay-1", 5, {{"items", 40}}), 5);
+  EXPECT_EQ(progress.Line(5, 60, "0", 5).find("log round"), std::string::npos);
+  progress.Observe(MakeProcessStatus("replay", "replay-1", 6, {{"items", 41}, {"log_fed", 3120}, {"log_epoch", 2}}), 6);
+  const std::string line = progress.Line(6, 60, "0", 6);
+  EXPECT_NE(line.find("  log round 2 (3120 fed)"), std::string::npos) << line;
+}
+
 TEST(LearningCurvesTest, MovingAverageUsesTheLastWindowValues) {
   EXPECT_EQ(MovingAverage({1, 2, 3, 4, 5}, 2), (std::vector<double>{1, 1.5, 2.5, 3.5, 4.5}));
   EXPECT_EQ(MovingAverage({4}, 100), (std::vector<double>{4}));

@@ -26,4 +26,5 @@ inline constexpr int kTwoClusters = 179;
 inline constexpr int kUndecodableTogether = 180;
 inline constexpr int kFullDisk = 181;
 inline constexpr int kKilledLauncher = 182;
+inline constexpr int kFromLog = 183;
 }  // namespace trackgym::testing::domains

@@ -27,6 +27,8 @@ struct ClusterTotals {
   double priority_updates = 0;
   int actors = 0;               // actors heard from within the last 5 s
   double dropped_samples = 0;   // invalid or undecodable samples, all processes
+  double log_fed = -1;           // sequences fed from an experience log (--from-log); -1: none
+  double log_epoch = 0;
   std::vector<std::string> roles_failing_writes;  // whose newest checkpoint or record write failed
 };
 
@@ -36,7 +38,8 @@ class ClusterProgress {
   ClusterTotals Totals(double now_s) const;
   // "12:03 / 60:00  episodes 1234  success 45% (level 2)  env 540 steps/s ...  restarts 1 (actor 1)",
   // then "  dropped N samples" once any process dropped an invalid or
-  // undecodable sample, and "  writes failing: learner, replay (see their
+  // undecodable sample, "  log round 2 (3120 fed)" while an experience log
+  // is fed (--from-log), and "  writes failing: learner, replay (see their
   // logs)" while a server cannot write its checkpoints or records.
   std::string Line(double elapsed_s, double duration_s, const std::string& restarts, double now_s) const;
 

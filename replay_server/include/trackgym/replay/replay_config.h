@@ -25,6 +25,11 @@ struct ReplayConfig {
   // Delete the log segments that every kept checkpoint already holds: the log
   // then only bridges the newest checkpoints to now (trackgym train's default).
   bool log_prune = false;
+  // An experience log fed into the table as if it were actors (LogFeeder):
+  // at the rate limiter's pace, `feed_epochs` times over (0: until the run
+  // ends); beside live actors or instead of them. Empty: none.
+  std::string feed_log_dir;
+  int feed_epochs = 0;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("table", &table);
@@ -36,6 +41,8 @@ struct ReplayConfig {
     a->Visit("log_dir", &log_dir);
     a->Visit("log_segment_mb", &log_segment_mb);
     a->Visit("log_prune", &log_prune);
+    a->Visit("feed_log_dir", &feed_log_dir);
+    a->Visit("feed_epochs", &feed_epochs);
   }
   void Validate() const;
 };

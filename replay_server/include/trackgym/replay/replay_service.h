@@ -12,7 +12,9 @@
 //    log, after its insertion; each checkpoint starts a new log segment and
 //    records its number in the checkpoint (kLogFromFile), so that a restore
 //    can replay what arrived after it (RestoreNewestCheckpoint); with
-//    log_prune, segments every kept checkpoint holds are deleted.
+//    log_prune, segments every kept checkpoint holds are deleted;
+//  - with feed_log_dir set, a LogFeeder inserts that log's records as if
+//    they came from actors (its position is in the status heartbeat).
 // Start() spawns its threads; Stop() wakes and joins them (thread-safe,
 // idempotent). Construction throws std::runtime_error when DDS refuses.
 
@@ -30,6 +32,7 @@
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/replay/experience_log.h"
+#include "trackgym/replay/log_feeder.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/replay/table.h"
 
@@ -53,6 +56,7 @@ class ReplayService {
   void ServeLoop();
   void PriorityLoop();
   void StatusLoop();
+  void FeedLoop();
   void PublishStatus(double uptime_s);
 
   std::shared_ptr<DdsParticipant> participant_;
@@ -65,6 +69,7 @@ class ReplayService {
   TopicWriter<msg::ProcessStatus> status_;
   std::mutex log_mu_;  // guards log_: appended by the ingest thread, a new segment at every checkpoint
   std::unique_ptr<ExperienceLogWriter> log_;
+  std::unique_ptr<LogFeeder> feeder_;
   uint64_t log_failures_ = 0;     // guarded by log_mu_: appends that failed
   uint64_t failing_appends_ = 0;  // guarded by log_mu_: failed appends since the last good one
   StopToken stop_;
