@@ -42,12 +42,14 @@ struct Options {
   uint16_t height = 25;
   uint16_t width = 75;
   bool zstd = false;
+  bool udp = false;  // UDP loopback only, no shared memory
   int writer_seed = -1;  // >= 0: this process is a writer
 };
 
-std::shared_ptr<trackgym::DdsParticipant> Join(int domain) {
+std::shared_ptr<trackgym::DdsParticipant> Join(const Options& o) {
   trackgym::TransportConfig config;
-  config.domain_id = domain;
+  config.domain_id = o.domain;
+  config.shared_memory = !o.udp;
   return std::make_shared<trackgym::DdsParticipant>(config, "dds_throughput");
 }
 
@@ -61,7 +63,7 @@ trackgym::testing::SequenceShape Shape(const Options& o) {
 }
 
 int RunWriter(const Options& o) {
-  auto participant = Join(o.domain);
+  auto participant = Join(o);
   trackgym::TopicWriter<Sequence> writer(participant, trackgym::topics::kExperience);
   if (!writer.WaitForReaders(1, 30s).ok()) return 2;
   Sequence message = trackgym::testing::MakeSequence(static_cast<uint64_t>(o.writer_seed), 0, Shape(o));
@@ -81,6 +83,7 @@ pid_t SpawnWriter(const char* self, const Options& o, int seed) {
                                 "--height",      std::to_string(o.height),
                                 "--width",       std::to_string(o.width)};
   if (o.zstd) args.push_back("--zstd");
+  if (o.udp) args.push_back("--udp");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -90,7 +93,7 @@ pid_t SpawnWriter(const char* self, const Options& o, int seed) {
 }
 
 int RunReader(const char* self, const Options& o) {
-  auto participant = Join(o.domain);
+  auto participant = Join(o);
   trackgym::TopicReader<Sequence> reader(participant, trackgym::topics::kExperience,
                                          [](const Sequence& s) { return trackgym::ValidateSequence(s); });
   std::vector<pid_t> pids;
@@ -114,8 +117,8 @@ int RunReader(const char* self, const Options& o) {
     failures += !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   }
   const double per_message_kb = received ? bytes / 1024.0 / static_cast<double>(received) : 0;
-  std::printf("dds_throughput: %d writer process(es) -> 1 reader, %.1f KB frame payload per message\n",
-              o.writers, per_message_kb);
+  std::printf("dds_throughput: %d writer process(es) -> 1 reader over %s, %.1f KB frame payload per message\n",
+              o.writers, o.udp ? "UDP" : "shared memory", per_message_kb);
   std::printf("  received %zu of %zu messages (%zu lost), %d writer failures\n", received, total,
               total - received, failures);
   std::printf("  %.0f messages/s, %.1f MB/s over %.2f s\n", static_cast<double>(received) / seconds,
@@ -135,6 +138,7 @@ int main(int argc, char** argv) {
   cli.add_option("--height", o.height, "frame height");
   cli.add_option("--width", o.width, "frame width");
   cli.add_flag("--zstd", o.zstd, "zstd-coded frames (as actors send them) instead of raw");
+  cli.add_flag("--udp", o.udp, "UDP loopback only (transport.shared_memory: false)");
   cli.add_option("--writer-seed", o.writer_seed)->group("");  // internal: writer role
   CLI11_PARSE(cli, argc, argv);
   trackgym::LoggingConfig logging;

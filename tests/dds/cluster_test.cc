@@ -129,7 +129,9 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kCluster);
   const auto shm_before = launcher::FastDdsShmFiles();
 
-  auto train = Launch("train --config " + config + " " + domain + " --actors 2 --duration 240s --run-dir " + run,
+  // Over shared memory, so that a killed actor's segments are there to clean up.
+  auto train = Launch("train --config " + config + " " + domain +
+                          " --set transport.shared_memory=true --actors 2 --duration 240s --run-dir " + run,
                       tmp.path() + "/train.out");
   const std::string run_id = RunIdOf(run);
   ASSERT_EQ(run_id.size(), 16u) << "a fresh run id in config.yaml";

@@ -65,6 +65,7 @@ class PeerApp : public Application {
     TransportConfig transport;
     transport.domain_id = flags.domain;
     transport.discovery_server = flags.discovery;
+    transport.shared_memory = true;  // the transport tests exercise it (large samples, clean shutdown)
     participant_ = std::make_shared<DdsParticipant>(transport, "dds_peer");
   }
 

@@ -17,9 +17,14 @@ struct TransportConfig {
   std::string discovery_server;
   // Unicast addresses to contact directly where multicast does not reach.
   std::vector<std::string> initial_peers;
-  // Shared-memory transport between processes on one host. The 512 KB default
-  // of Fast DDS is too small for experience samples: 32 MB gave ~10k msg/s of 60 KB.
-  bool shared_memory = true;
+  // Shared-memory transport between processes on one host (else UDP
+  // loopback, as fast for TrackGym's streams: docs/transport.md). Off by
+  // default: Fast DDS 2.9.1 (Debian's) keeps writing into a dead reader's
+  // port segment after that reader's process was restarted on the same
+  // port, so a restarted replay server never heard from the actors again
+  // (fixed upstream in 2.9.2). The 512 KB segment default of Fast DDS is too
+  // small for experience samples: 32 MB.
+  bool shared_memory = false;
   int shm_segment_mb = 32;
   // UDP socket buffers; large samples across hosts need 4 MB or UDP drops.
   int udp_buffer_kb = 4096;
