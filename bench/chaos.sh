@@ -12,10 +12,13 @@
 # the machine slows the run but does not bias them.
 #   bench/chaos.sh DIR [DURATION_MIN] [CONFIG] [SEED] [TRAIN_ARGS...]
 #   bench/chaos.sh runs/chaos 30 configs/basic.yaml 1 --set transport.shared_memory=true
+#   bench/chaos.sh --report DIR    (the report of a finished run again)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${TRACKGYM_BUILD_DIR:-$root/build}"
-dir="$(realpath -m "${1:?usage: bench/chaos.sh DIR [DURATION_MIN] [CONFIG] [SEED]}")"
+report_only=false
+if [[ "${1:-}" == --report ]]; then report_only=true; shift; fi
+dir="$(realpath -m "${1:?usage: bench/chaos.sh [--report] DIR [DURATION_MIN] [CONFIG] [SEED] [TRAIN_ARGS...]}")"
 minutes="${2:-30}"
 config="${3:-$root/configs/basic.yaml}"
 seed="${4:-1}"
@@ -25,11 +28,12 @@ train_args=("$@")
 # that a rebuild does not replace them under the run (and gdb can read them).
 trackgym="${TRACKGYM:-$build/launcher/trackgym}"
 run="$dir/run"
+if ! $report_only; then
 rm -rf "$dir"
 mkdir -p "$dir"
 RANDOM="$seed"
 kills="$dir/kills.csv"
-echo "time_s,target,pid,learner_updates_before,replay_items_before,episodes_before,s_to_next_update" > "$kills"
+echo "time_s,unix_time,target,pid,learner_updates_before,replay_items_before,episodes_before,s_to_next_update" > "$kills"
 
 start=$(date +%s)
 end=$((start + minutes * 60))
@@ -79,6 +83,7 @@ while :; do
   read -r updates items < <(learner_state)
   episodes=$(($(wc -l < "$run/episodes.csv") - 1))
   killed_at=$(now)
+  killed_unix=$(date +%s)
   kill -KILL "$pid" 2>/dev/null || continue
   echo "$killed_at s: killed $target ($pid) at update $updates, $items replay items, $episodes episodes"
   if [[ "$target" == launcher ]]; then
@@ -96,19 +101,28 @@ while :; do
     if ((now_updates > updates + 20)); then recovered=$(($(now) - killed_at)); break; fi
     sleep 1
   done
-  echo "$killed_at,$target,$pid,$updates,$items,$episodes,$recovered" >> "$kills"
+  echo "$killed_at,$killed_unix,$target,$pid,$updates,$items,$episodes,$recovered" >> "$kills"
 done
 wait "$launcher" || echo "the last launcher exited with $?" >&2
+fi
 
 python3 - "$dir" "$run" "$minutes" <<'PY'
-import csv, json, re, sys
+import csv, datetime, json, re, sys
 d, run, minutes = sys.argv[1], sys.argv[2], sys.argv[3]
 kills = list(csv.DictReader(open(f"{d}/kills.csv")))
 learner_log = open(f"{run}/logs/learner.log", errors="replace").read()
 replay_log = open(f"{run}/logs/replay.log", errors="replace").read()
-# Every start after the first: the update the learner resumed at, the items the replay server restored.
-resumes = [int(m) for m in re.findall(r"resumed from \S+ \(update (\d+)", learner_log)]
-restores = [int(m) for m in re.findall(r"replayed \d+ sequences .*?; (\d+) items", replay_log)]
+stamp = r"^(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d)\.\d+ "
+def timed(pattern, text):
+    # (unix time, value) of every matching log line (log times are UTC here).
+    return [(datetime.datetime.strptime(m.group(1), "%Y-%m-%d %H:%M:%S").replace(
+        tzinfo=datetime.timezone.utc).timestamp(), int(m.group(2)))
+        for m in re.finditer(stamp + pattern, text, re.M)]
+# The update a learner resumed at, the items a replay server came back with.
+resumes = timed(r".*resumed from \S+ \(update (\d+)", learner_log)
+restores = timed(r".*replayed \d+ sequences .*?; (\d+) items", replay_log)
+def first_after(events, t):
+    return next((v for when, v in events if when >= t - 1), None)
 metrics = [json.loads(l) for l in open(f"{run}/metrics.jsonl") if l.strip()]
 success = [e["success"] in ("1", "true") for e in csv.DictReader(open(f"{run}/episodes.csv"))]
 
@@ -116,18 +130,16 @@ def rate(xs):
     return f"{100 * sum(xs) / len(xs):.0f}" if xs else "-"
 
 rows, lost_updates, lost_items = [], [], []
-r_i = q_i = 0
 for k in kills:
     target, before_u, before_items = k["target"], int(k["learner_updates_before"]), int(k["replay_items_before"])
+    t = float(k["unix_time"])
     lost = []
-    if target in ("learner", "launcher") and r_i < len(resumes):
-        lost_updates.append(max(0, before_u - resumes[r_i]))
+    if target in ("learner", "launcher") and (u := first_after(resumes, t)) is not None:
+        lost_updates.append(max(0, before_u - u))
         lost.append(f"{lost_updates[-1]} updates")
-        r_i += 1
-    if target in ("replay", "launcher") and q_i < len(restores):
-        lost_items.append(max(0, before_items - restores[q_i]))
+    if target in ("replay", "launcher") and (i := first_after(restores, t)) is not None:
+        lost_items.append(max(0, before_items - i))
         lost.append(f"{lost_items[-1]} items")
-        q_i += 1
     n = int(k["episodes_before"])
     rows.append(f"| {float(k['time_s']) / 60:.1f} | {target} | {before_u} | {before_items} | "
                 f"{', '.join(lost) or '-'} | {k['s_to_next_update'] or 'none in 300 s'} | "
