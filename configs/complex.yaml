@@ -1,8 +1,9 @@
 # The complex scene (the paper's Fig. 2b): 40 obstacles generated from each
 # episode's seed, among which the target is often occluded; the target moves
 # between random waypoints, starts close and is placed farther away as the
-# success rate rises (the curriculum). Trains the basic preset's network with
-# its settings, so a basic checkpoint transfers as it is:
+# success rate rises or the episodes pass 750, 1500 and 2250 (the
+# curriculum). Trains the basic preset's network with its settings, so a
+# basic checkpoint transfers as it is:
 #   trackgym train --config configs/complex.yaml --init-from runs/BASIC
 # The exact task: docs/table1.md ("The complex task").
 base: basic.yaml
@@ -33,6 +34,11 @@ training:
     enabled: true
     success_threshold: 0.6
     window: 200
+    # ...and at the latest at these episodes, so that every method meets the
+    # hardest level at the same episode and trains on it for 1,250 episodes
+    # before the first Table I mark (3,500). By success alone, the first
+    # transferred run stayed at level 0 for ~4,000 of its 4,500 episodes.
+    raise_by_episodes: [750, 1500, 2250]
   # Checkpoints are judged on the hardest level, the task the curriculum leads to.
   evaluation:
     level: 3

@@ -8,6 +8,10 @@ void CurriculumSchedule::Validate() const {
   ConfigCheck(success_threshold > 0 && success_threshold <= 1, "success_threshold",
               std::to_string(success_threshold), "must be in (0, 1]");
   ConfigCheck(window >= 1, "window", std::to_string(window), "must be >= 1");
+  for (size_t i = 0; i < raise_by_episodes.size(); ++i) {
+    ConfigCheck(raise_by_episodes[i] >= 1 && (i == 0 || raise_by_episodes[i] > raise_by_episodes[i - 1]),
+                "raise_by_episodes", std::to_string(raise_by_episodes[i]), "must be ascending episode counts >= 1");
+  }
 }
 
 void EvaluationSchedule::Validate() const {

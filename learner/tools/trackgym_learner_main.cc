@@ -180,7 +180,7 @@ class LearnerApp : public Application {
     if (fs::exists(state_file)) {
       const auto state = LoadConfig<TrainingState>(state_file, {});
       curriculum_ = CurriculumTracker(config_.training.curriculum, state.curriculum_level,
-                                      config_.env.curriculum.max_level);
+                                      config_.env.curriculum.max_level, static_cast<uint64_t>(state.episodes));
       episodes_ = state.episodes;
     }
     spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_.updates(),

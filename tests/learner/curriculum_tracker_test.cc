@@ -4,6 +4,8 @@
 
 #include "trackgym/learner/curriculum_tracker.h"
 
+#include "trackgym/common/config_error.h"
+
 namespace trackgym::learner {
 namespace {
 
@@ -55,6 +57,56 @@ TEST(CurriculumTrackerTest, NeverPassesMaxLevelOrMovesWhenDisabled) {
   CurriculumTracker fixed(off, 0, 6);
   EXPECT_FALSE(fixed.Observe(true, 0));
   EXPECT_EQ(fixed.level(), 0);
+}
+
+TEST(CurriculumTrackerTest, AScheduleInEpisodesRaisesTheLevelWhateverTheSuccess) {
+  CurriculumSchedule s = Schedule(1.0, 1000);  // the success rule never fires here
+  s.raise_by_episodes = {3, 5};
+  CurriculumTracker t(s, 0, 6);
+  EXPECT_FALSE(t.Observe(false, 0));
+  EXPECT_FALSE(t.Observe(false, 0));
+  EXPECT_TRUE(t.Observe(false, 0));  // the 3rd episode
+  EXPECT_EQ(t.level(), 1);
+  EXPECT_FALSE(t.Observe(false, 0));
+  EXPECT_TRUE(t.Observe(false, 1));  // the 5th
+  EXPECT_EQ(t.level(), 2);
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(t.Observe(false, 2));  // no entry left
+  EXPECT_EQ(t.level(), 2);
+}
+
+TEST(CurriculumTrackerTest, ASuccessfulRunRisesBeforeItsSchedule) {
+  CurriculumSchedule s = Schedule(0.5, 2);
+  s.raise_by_episodes = {100, 200};
+  CurriculumTracker t(s, 0, 6);
+  EXPECT_FALSE(t.Observe(true, 0));
+  EXPECT_TRUE(t.Observe(true, 0));
+  EXPECT_EQ(t.level(), 1);
+}
+
+TEST(CurriculumTrackerTest, AResumedRunStartsAtTheLevelItsEpisodeCountIsScheduledFor) {
+  CurriculumSchedule s = Schedule(1.0, 1000);
+  s.raise_by_episodes = {10, 20, 30};
+  EXPECT_EQ(CurriculumTracker(s, 0, 6, 25).level(), 2);
+  EXPECT_EQ(CurriculumTracker(s, 3, 6, 25).level(), 3);  // a level won by success is kept
+  EXPECT_EQ(CurriculumTracker(s, 0, 1, 25).level(), 1);  // never past max_level
+  CurriculumTracker resumed(s, 0, 6, 29);
+  EXPECT_TRUE(resumed.Observe(false, 2));
+  EXPECT_EQ(resumed.level(), 3);
+  EXPECT_EQ(resumed.episodes(), 30u);
+  s.enabled = false;
+  EXPECT_EQ(CurriculumTracker(s, 0, 6, 25).level(), 0);
+}
+
+TEST(CurriculumTrackerTest, AScheduleThatIsNotAscendingIsRefusedByName) {
+  CurriculumSchedule s;
+  s.raise_by_episodes = {200, 100};
+  try {
+    s.Validate();
+    FAIL() << "accepted " << s.raise_by_episodes[0] << ", " << s.raise_by_episodes[1];
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "raise_by_episodes");
+    EXPECT_EQ(e.value(), "100");
+  }
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // level rises by one (up to max_level) once `window` episodes were played at
 // the current level and the success rate over the last `window` of them
 // reaches the threshold; results from other levels (actors that had not yet
-// switched) do not count. One thread; O(1) per result.
+// switched) do not count. With schedule.raise_by_episodes it also rises when
+// the run's episode count reaches the next entry, whatever the success rate.
+// One thread; O(1) per result.
 
 #include <cstdint>
 #include <deque>
@@ -14,7 +16,9 @@ namespace trackgym::learner {
 
 class CurriculumTracker {
  public:
-  CurriculumTracker(const CurriculumSchedule& schedule, int start_level, int max_level);
+  // `episodes`: how many the run has played already (a resumed run); the
+  // level starts at no less than the schedule gives for that count.
+  CurriculumTracker(const CurriculumSchedule& schedule, int start_level, int max_level, uint64_t episodes = 0);
 
   // Returns true when this result raised the level.
   bool Observe(bool success, int level_played);
@@ -25,6 +29,9 @@ class CurriculumTracker {
   uint64_t episodes() const { return episodes_; }
 
  private:
+  // The lowest level raise_by_episodes allows after episodes_ episodes.
+  int ScheduledLevel() const;
+
   CurriculumSchedule schedule_;
   int level_;
   int max_level_;

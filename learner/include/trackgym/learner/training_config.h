@@ -16,11 +16,18 @@ struct CurriculumSchedule {
   // current level and the success rate of the last `window` passes this.
   double success_threshold = 0.7;
   int window = 50;
+  // Episode counts (ascending) by which the level rises at the latest: from
+  // the run's raise_by_episodes[i]-th episode on it is at least i + 1, however
+  // the episodes went — the paper moves the target away "as training
+  // progressed", and a schedule in episodes gives every method the same task
+  // at the same episode. Empty: the success rate alone decides.
+  std::vector<int64_t> raise_by_episodes;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("enabled", &enabled);
     a->Visit("success_threshold", &success_threshold);
     a->Visit("window", &window);
+    a->Visit("raise_by_episodes", &raise_by_episodes);
   }
   void Validate() const;
 };
