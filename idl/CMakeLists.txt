@@ -2,7 +2,7 @@
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 # Common.idl holds constants only, so fastddsgen writes no PubSubTypes for it.
-set(TRACKGYM_IDLS Common Experience Weights Sampling Telemetry)
+set(TRACKGYM_IDLS Common Experience Weights Sampling Telemetry Lobby)
 set(TRACKGYM_IDLS_WITHOUT_TYPES Common)
 list(TRANSFORM TRACKGYM_IDLS APPEND .idl OUTPUT_VARIABLE TRACKGYM_IDL_FILES)
 list(TRANSFORM TRACKGYM_IDL_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

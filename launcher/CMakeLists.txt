@@ -1,8 +1,11 @@
 # launcher/: the `trackgym` command — local training clusters (process
 # supervision, progress, learning-curve plots), evaluation, and `play`.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# The discovery server of trackgym train --listen (Debian's fastdds-tools).
+find_program(FAST_DISCOVERY_SERVER_PATH fast-discovery-server REQUIRED)
 
 add_library(trackgym_launcher STATIC
+  src/actor_slots.cc
   src/checkpoint_evaluator.cc
   src/cluster_progress.cc
   src/crash_loop_detector.cc
@@ -10,9 +13,12 @@ add_library(trackgym_launcher STATIC
   src/experiment_runner.cc
   src/experiment_spec.cc
   src/learning_curves.cc
+  src/lobby_client.cc
+  src/lobby_server.cc
   src/policy_evaluation.cc
   src/process_supervisor.cc
-  src/shm_janitor.cc)
+  src/shm_janitor.cc
+  src/socket_buffer_check.cc)
 target_include_directories(trackgym_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(trackgym_launcher PUBLIC trackgym_common trackgym_actor trackgym_sim_video trackgym_config ${OpenCV_LIBS})
 trackgym_strict_warnings(trackgym_launcher)
@@ -25,7 +31,8 @@ target_compile_definitions(trackgym PRIVATE
   TRACKGYM_ACTOR_PATH="$<TARGET_FILE:trackgym-actor>"
   TRACKGYM_LEARNER_PATH="$<TARGET_FILE:trackgym-learner>"
   TRACKGYM_REPLAY_PATH="$<TARGET_FILE:trackgym-replay>"
-  TRACKGYM_PLAY_PATH="$<TARGET_FILE:trackgym-play>")
+  TRACKGYM_PLAY_PATH="$<TARGET_FILE:trackgym-play>"
+  TRACKGYM_DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER_PATH}")
 add_dependencies(trackgym trackgym-actor trackgym-learner trackgym-replay trackgym-play)
 trackgym_strict_warnings(trackgym)
 install(TARGETS trackgym RUNTIME DESTINATION bin)

@@ -103,7 +103,8 @@ gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROP
 
 # The launcher's parts (processes, plots, shared-memory cleanup, checkpoint
 # evaluation; no DDS).
-add_executable(launcher_tests launcher/launcher_parts_test.cc launcher/checkpoint_evaluator_test.cc)
+add_executable(launcher_tests launcher/launcher_parts_test.cc launcher/checkpoint_evaluator_test.cc
+  launcher/actor_slots_test.cc launcher/socket_buffer_check_test.cc)
 target_link_libraries(launcher_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
 trackgym_strict_warnings(launcher_tests)
 gtest_discover_tests(launcher_tests TEST_PREFIX "launcher." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -136,8 +137,9 @@ add_executable(netns_tests dds/netns_test.cc)
 target_compile_definitions(netns_tests PRIVATE
   TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IP_PATH="${IP_PROGRAM}"
   DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER}" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
-  LEARNER_PATH="$<TARGET_FILE:trackgym-learner>" ACTOR_PATH="$<TARGET_FILE:trackgym-actor>")
+  LEARNER_PATH="$<TARGET_FILE:trackgym-learner>" ACTOR_PATH="$<TARGET_FILE:trackgym-actor>"
+  TRACKGYM_PATH="$<TARGET_FILE:trackgym>")
 target_link_libraries(netns_tests PRIVATE trackgym_test_support GTest::gtest_main)
-add_dependencies(netns_tests trackgym-replay trackgym-learner trackgym-actor)
+add_dependencies(netns_tests trackgym-replay trackgym-learner trackgym-actor trackgym)
 trackgym_strict_warnings(netns_tests)
 gtest_discover_tests(netns_tests TEST_PREFIX "netns." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -57,6 +57,15 @@ const CdrStruct kProcessStatus{{U32("schema_version"), Text("role"), Text("insta
                                 Text("host"), U32("pid"), U64("uptime_s"),
                                 Structs("counters", kCounter)}};
 
+const CdrStruct kRunInvitation{{U32("schema_version"), Text("run_id"), Text("server_host"),
+                                Text("config_yaml"), Bool("ended"), U32("actor_slots"), U32("free_slots")}};
+
+const CdrStruct kJoinRequest{{U32("schema_version"), Text("run_id"), U64("request_id"), Text("host"),
+                              U32("count")}};
+
+const CdrStruct kJoinGrant{{U32("schema_version"), Text("run_id"), U64("request_id"), Seq("actor_ids", 4),
+                            U32("num_actors"), Text("refusal")}};
+
 // Walks a CDR body (after the encapsulation header), aligning each
 // primitive to its size from the body's start as fastcdr does.
 class CdrWalker {
@@ -168,6 +177,9 @@ template <> const CdrStruct& CdrLayoutOf<msg::PriorityUpdate>() { return kPriori
 template <> const CdrStruct& CdrLayoutOf<msg::EpisodeResult>() { return kEpisodeResult; }
 template <> const CdrStruct& CdrLayoutOf<msg::Curriculum>() { return kCurriculum; }
 template <> const CdrStruct& CdrLayoutOf<msg::ProcessStatus>() { return kProcessStatus; }
+template <> const CdrStruct& CdrLayoutOf<msg::RunInvitation>() { return kRunInvitation; }
+template <> const CdrStruct& CdrLayoutOf<msg::JoinRequest>() { return kJoinRequest; }
+template <> const CdrStruct& CdrLayoutOf<msg::JoinGrant>() { return kJoinGrant; }
 
 std::string CheckCdrEncoding(const CdrStruct& layout, const uint8_t* payload, size_t size,
                              size_t* consumed) {

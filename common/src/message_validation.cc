@@ -4,6 +4,7 @@
 #include <zstd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 
@@ -219,6 +220,46 @@ std::string ValidateCurriculum(const msg::Curriculum& c) {
   if (c.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
   if (c.level() > 1000) return "curriculum level out of range";
   if (!(c.success_rate() >= 0.0 && c.success_rate() <= 1.0)) return "success rate outside [0, 1]";
+  return "";
+}
+
+namespace {
+
+constexpr size_t kMaxConfigYamlBytes = 1 << 20;
+constexpr uint32_t kMaxJoinActors = 256;
+
+bool IsRunId(const std::string& id) {
+  return !id.empty() && id.size() <= 64 && std::all_of(id.begin(), id.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  });
+}
+
+}  // namespace
+
+std::string ValidateRunInvitation(const msg::RunInvitation& i) {
+  if (i.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (!IsRunId(i.run_id())) return "bad run id";
+  if (i.config_yaml().empty() || i.config_yaml().size() > kMaxConfigYamlBytes) return "config missing or over 1 MB";
+  if (i.actor_slots() > kMaxJoinActors || i.free_slots() > i.actor_slots()) return "actor slots out of range";
+  return "";
+}
+
+std::string ValidateJoinRequest(const msg::JoinRequest& r) {
+  if (r.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (!IsRunId(r.run_id())) return "bad run id";
+  if (r.host().empty() || r.host().size() > 255) return "bad host name";
+  if (r.count() > kMaxJoinActors) return "more than 256 actors asked";
+  return "";
+}
+
+std::string ValidateJoinGrant(const msg::JoinGrant& g) {
+  if (g.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (!IsRunId(g.run_id())) return "bad run id";
+  if (g.num_actors() == 0 || g.num_actors() > kMaxJoinActors) return "ladder size out of range";
+  for (uint32_t id : g.actor_ids()) {
+    if (id >= g.num_actors()) return "actor id beyond the ladder";
+  }
+  if (g.actor_ids().empty() == g.refusal().empty()) return "neither actor ids nor a refusal, or both";
   return "";
 }
 

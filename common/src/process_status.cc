@@ -4,15 +4,19 @@
 
 namespace trackgym {
 
+std::string HostName() {
+  char host[256] = {};
+  ::gethostname(host, sizeof(host) - 1);
+  return host;
+}
+
 msg::ProcessStatus MakeProcessStatus(const std::string& role, const std::string& instance, double uptime_s,
                                      const Counters& counters) {
   msg::ProcessStatus status;
   status.schema_version(msg::WIRE_SCHEMA_VERSION);
   status.role(role);
   status.instance(instance);
-  char host[256] = {};
-  gethostname(host, sizeof(host) - 1);
-  status.host(host);
+  status.host(HostName());
   status.pid(static_cast<uint32_t>(::getpid()));
   status.uptime_s(uptime_s);
   for (const auto& [name, value] : counters) {

@@ -37,6 +37,12 @@ void TransportConfig::Validate() const {
               "must be at most 64 letters, digits, '-' or '_'");
 }
 
+TransportConfig LobbyTransport(TransportConfig transport) {
+  transport.run_id.clear();
+  transport.shared_memory = false;
+  return transport;
+}
+
 std::string RunPartition(const std::string& run_id) {
   return run_id.empty() ? std::string() : "trackgym.run." + run_id;
 }

@@ -42,6 +42,7 @@
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
+#include "trackgym/common/host_port.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/run_directory_lock.h"
@@ -53,9 +54,12 @@
 #include "trackgym/launcher/crash_loop_detector.h"
 #include "trackgym/launcher/experiment_runner.h"
 #include "trackgym/launcher/learning_curves.h"
+#include "trackgym/launcher/lobby_client.h"
+#include "trackgym/launcher/lobby_server.h"
 #include "trackgym/launcher/policy_evaluation.h"
 #include "trackgym/launcher/process_supervisor.h"
 #include "trackgym/launcher/shm_janitor.h"
+#include "trackgym/launcher/socket_buffer_check.h"
 #include "trackgym/learner/acting_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/replay/experience_log.h"
@@ -68,6 +72,7 @@ using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
 
 // Next to this executable when installed, else where the build put it.
 std::string ToolPath(const std::string& name, const char* build_path) {
@@ -140,6 +145,8 @@ struct TrainOptions {
   std::string init_from;
   std::string from_log;
   bool log_experience = false;
+  std::optional<int> listen_port;  // also serve the run to joining hosts (trackgym actors --join)
+  int remote_actors = 4;           // actor ids kept for them
 };
 
 // --seed and --init-from as config overrides, before the user's own --set.
@@ -211,6 +218,16 @@ class TrainApp : public Application {
     // owns no shared-memory file that could outlive it.
     TransportConfig transport = config_.transport;
     transport.shared_memory = false;
+    if (options.listen_port) {
+      // Where this host's processes find the discovery server; not in
+      // config.yaml, which joining hosts get and --resume may run without it.
+      transport.discovery_server = "127.0.0.1:" + std::to_string(*options.listen_port);
+      child_overrides_ = {"--set", "transport.discovery_server=" + transport.discovery_server};
+      if (const std::string w = SocketBufferWarning(config_.transport.udp_buffer_kb); !w.empty()) {
+        spdlog::warn("{}", w);
+      }
+    }
+    launcher_transport_ = transport;
     participant_ = std::make_shared<DdsParticipant>(transport, "trackgym-train");
     status_ = std::make_unique<TopicReader<msg::ProcessStatus>>(
         participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
@@ -225,19 +242,31 @@ class TrainApp : public Application {
                 run_dir_.c_str());
     // A server that dies is restarted from its own newest checkpoint; one
     // that finishes (the learner at max_episodes) is not.
-    const std::vector<std::string> replay{ToolPath("trackgym-replay", TRACKGYM_REPLAY_PATH), "--config",
-                                          config_path_};
+    if (options_.listen_port) {
+      supervisor_.Start({"discovery",
+                         {TRACKGYM_DISCOVERY_SERVER_PATH, "-i", "0", "-l", "0.0.0.0", "-p",
+                          std::to_string(*options_.listen_port)},
+                         run_dir_ + "/logs/discovery.log", RestartPolicy::kAlways, {}});
+      lobby_ = std::make_unique<LobbyServer>(launcher_transport_, ConfigToYaml(config_), actors_,
+                                             options_.remote_actors);
+      std::printf("serving the run on port %d: on other hosts, trackgym actors --join %s:%d --count N "
+                  "(%d actor ids kept for them)\n",
+                  *options_.listen_port, HostName().c_str(), *options_.listen_port, options_.remote_actors);
+    }
+    const int ladder = lobby_ ? lobby_->num_actors() : actors_;
+    const std::vector<std::string> replay = WithOverrides(
+        {ToolPath("trackgym-replay", TRACKGYM_REPLAY_PATH), "--config", config_path_});
     supervisor_.Start({"replay", WithFlag(replay, resume ? "--restore" : ""), run_dir_ + "/logs/replay.log",
                        RestartPolicy::kOnFailure, WithFlag(replay, "--restore")});
-    const std::vector<std::string> learner{ToolPath("trackgym-learner", TRACKGYM_LEARNER_PATH), "--config",
-                                           config_path_, "--run-dir", run_dir_};
+    const std::vector<std::string> learner = WithOverrides(
+        {ToolPath("trackgym-learner", TRACKGYM_LEARNER_PATH), "--config", config_path_, "--run-dir", run_dir_});
     supervisor_.Start({"learner", WithFlag(learner, resume ? "--resume" : ""), run_dir_ + "/logs/learner.log",
                        RestartPolicy::kOnFailure, WithFlag(learner, "--resume")});
     for (int i = 0; i < actors_; ++i) {
       const std::string name = "actor-" + std::to_string(i);
       supervisor_.Start({name,
-                         {ToolPath("trackgym-actor", TRACKGYM_ACTOR_PATH), "--config", config_path_, "--actor-id",
-                          std::to_string(i), "--num-actors", std::to_string(actors_)},
+                         WithOverrides({ToolPath("trackgym-actor", TRACKGYM_ACTOR_PATH), "--config", config_path_,
+                                        "--actor-id", std::to_string(i), "--num-actors", std::to_string(ladder)}),
                          run_dir_ + "/logs/" + name + ".log", RestartPolicy::kAlways, {}});
     }
     WriteFileAtomically(run_dir_ + "/processes", supervisor_.Table());
@@ -269,6 +298,21 @@ class TrainApp : public Application {
 
  private:
   double Now() const { return Seconds(Clock::now() - start_); }
+
+  std::vector<std::string> WithOverrides(std::vector<std::string> argv) const {
+    argv.insert(argv.end(), child_overrides_.begin(), child_overrides_.end());
+    return argv;
+  }
+
+  // "  joined: worker-1 2, worker-2 1" while hosts hold actor ids of a served run.
+  std::string JoinedText() const {
+    if (!lobby_) return "";
+    std::string text;
+    for (const auto& [host, n] : lobby_->RemoteActorsByHost()) {
+      text += (text.empty() ? "  joined: " : ", ") + host + " " + std::to_string(n);
+    }
+    return text;
+  }
 
   void StopEvaluationThread() {
     evaluation_stop_.Stop();
@@ -309,6 +353,7 @@ class TrainApp : public Application {
     auto last_line = Clock::now() - 1h;
     int restarts_written = 0;
     while (!stop_.WaitFor(200ms)) {
+      if (lobby_) lobby_->Poll(Clock::now());
       msg::ProcessStatus s;
       while (status_->Take(0ms, &s).ok()) {
         progress_.Observe(s, Now());
@@ -357,7 +402,7 @@ class TrainApp : public Application {
       const auto since = Clock::now() - last_line;
       if ((tty && since >= 1s) || since >= 30s) {
         const std::string line =
-            progress_.Line(Now(), duration_s_, RestartsText(), Now()) + EvaluationSummary();
+            progress_.Line(Now(), duration_s_, RestartsText(), Now()) + JoinedText() + EvaluationSummary();
         if (tty) {
           std::printf("\r\033[K%s", line.c_str());
         } else {
@@ -377,11 +422,13 @@ class TrainApp : public Application {
     const auto wait = [this](std::chrono::seconds normal, std::chrono::seconds hurried) {
       return hurry_ ? hurried : normal;
     };
+    if (lobby_) lobby_->End(wait(5s, 2s));  // joined hosts stop their actors
     std::vector<std::string> actors;
     for (int i = 0; i < actors_; ++i) actors.push_back("actor-" + std::to_string(i));
     supervisor_.Stop(actors, wait(15s, 5s));
     supervisor_.Stop({"learner"}, wait(120s, 60s));
     supervisor_.Stop({"replay"}, wait(300s, 120s));
+    supervisor_.Stop({"discovery"}, 5s);
     fs::remove(run_dir_ + "/processes");
   }
 
@@ -452,6 +499,9 @@ class TrainApp : public Application {
   CrashLoopDetector crash_loops_{kCrashLoopExits, kCrashLoopWindow};
   ClusterProgress progress_;
   StopToken stop_;
+  TransportConfig launcher_transport_;         // this launcher's: UDP, and the discovery server with --listen
+  std::vector<std::string> child_overrides_;  // --set flags every child gets (the discovery server)
+  std::unique_ptr<LobbyServer> lobby_;       // with --listen
   std::unique_ptr<CheckpointEvaluator> evaluator_;
   StopToken evaluation_stop_;
   std::thread evaluation_thread_;
@@ -461,6 +511,139 @@ class TrainApp : public Application {
   std::vector<double> latency_samples_ms_;
   double wait_fraction_sum_ = 0;
   int wait_fraction_samples_ = 0;
+};
+
+struct ActorsOptions {
+  std::string join;  // HOST:PORT of a `trackgym train --listen PORT`
+  int count = 1;
+  std::string dir;     // default: runs/join-<run id>
+  int domain_id = 0;   // the server's transport.domain_id
+  std::string run_id;  // which run, when several are served there
+  std::string timeout = "10s";
+};
+
+// The actor side of a multi-machine run: finds the run through the server's
+// discovery server, takes its config and actor ids from it, runs that many
+// actors (restarted when they die) until the run ends or Ctrl-C.
+class ActorsApp : public Application {
+ public:
+  explicit ActorsApp(const ActorsOptions& options) : options_(options) {
+    const auto server = ParseHostPort(options.join);
+    if (!server) throw ConfigError("--join", options.join, "must be HOST:PORT");
+    const auto ip = ResolveIpv4(server->host);
+    if (!ip) throw ConfigError("--join", options.join, "cannot resolve host '" + server->host + "'");
+    discovery_server_ = *ip + ":" + std::to_string(server->port);
+    timeout_s_ = ParseDuration(options.timeout);
+  }
+
+  int run() override {
+    TransportConfig transport;
+    transport.domain_id = options_.domain_id;
+    transport.discovery_server = discovery_server_;
+    transport.Validate();
+    if (const std::string w = SocketBufferWarning(transport.udp_buffer_kb); !w.empty()) spdlog::warn("{}", w);
+    LobbyClient lobby(transport, HostName());
+    const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(1000 * timeout_s_));
+    msg::RunInvitation invitation;
+    if (Status s = lobby.FindRun(options_.run_id, timeout, &invitation); !s.ok()) {
+      std::fprintf(stderr,
+                   "trackgym actors: no TrackGym run answered at %s (domain %d) within %s: %s. Is `trackgym train "
+                   "--listen PORT` running there, and are UDP port PORT and the DDS ports (7400 + 250 * domain "
+                   "and up) open between the hosts?\n",
+                   options_.join.c_str(), options_.domain_id, FormatClock(timeout_s_).c_str(),
+                   s.message().c_str());
+      return 1;
+    }
+    const std::string dir = options_.dir.empty() ? "runs/join-" + invitation.run_id() : options_.dir;
+    fs::create_directories(dir + "/logs");
+    std::unique_ptr<RunDirectoryLock> lock;
+    if (Status s = RunDirectoryLock::Acquire(dir, &lock); !s.ok()) throw std::runtime_error(s.message());
+    const std::string config_path = WriteRunConfig(invitation, dir);
+    msg::JoinGrant grant;
+    if (Status s = lobby.Join(static_cast<uint32_t>(options_.count), timeout, &grant); !s.ok()) {
+      std::fprintf(stderr, "trackgym actors: run %s on %s did not give actor ids: %s\n", invitation.run_id().c_str(),
+                   options_.join.c_str(), s.message().c_str());
+      return 1;
+    }
+    std::vector<std::string> names;
+    ProcessSupervisor supervisor;
+    for (uint32_t id : grant.actor_ids()) {
+      names.push_back("actor-" + std::to_string(id));
+      supervisor.Start({names.back(),
+                        {ToolPath("trackgym-actor", TRACKGYM_ACTOR_PATH), "--config", config_path, "--actor-id",
+                         std::to_string(id), "--num-actors", std::to_string(grant.num_actors())},
+                        dir + "/logs/" + names.back() + ".log", RestartPolicy::kAlways, {}});
+    }
+    std::printf("trackgym actors: %zu actors (ids %s of %u) for run %s served by %s (%s); logs in %s/logs\n",
+                names.size(), ActorIdsText(grant.actor_ids()).c_str(), grant.num_actors(), invitation.run_id().c_str(),
+                invitation.server_host().c_str(), options_.join.c_str(), dir.c_str());
+    std::fflush(stdout);
+    const int code = Supervise(&lobby, &supervisor, dir);
+    lobby.Leave();
+    supervisor.Stop(names, 15s);
+    fs::remove(dir + "/processes");
+    return code;
+  }
+
+  void stop() override { stop_.Stop(); }
+
+ private:
+  // The run's config as its server's processes read it, with this host's way
+  // to the discovery server; validated like any config file.
+  std::string WriteRunConfig(const msg::RunInvitation& invitation, const std::string& dir) const {
+    const std::string received = dir + "/config.received.yaml";
+    WriteFileAtomically(received, invitation.config_yaml());
+    const auto config = LoadConfig<TrackGymConfig>(received, {"transport.discovery_server=" + discovery_server_});
+    if (config.transport.run_id != invitation.run_id()) {
+      throw std::runtime_error("run " + invitation.run_id() + " sent a config of run '" + config.transport.run_id + "'");
+    }
+    const std::string path = dir + "/config.yaml";
+    WriteFileAtomically(path, ConfigToYaml(config));
+    fs::remove(received);
+    return path;
+  }
+
+  // 0 when the run ended or on Ctrl-C; 1 when the server went silent.
+  int Supervise(LobbyClient* lobby, ProcessSupervisor* supervisor, const std::string& dir) {
+    constexpr auto kServerSilence = 30s;
+    int restarts_written = -1;
+    auto last_line = Clock::now();
+    const auto start = Clock::now();
+    while (!stop_.WaitFor(200ms)) {
+      const auto now = Clock::now();
+      lobby->Poll(now);
+      if (lobby->run_ended()) {
+        std::printf("trackgym actors: the run ended; stopping the actors\n");
+        return 0;
+      }
+      if (lobby->SinceHeard(now) > kServerSilence) {
+        std::fprintf(stderr, "trackgym actors: the server at %s has not been heard for %lld s; stopping\n",
+                     options_.join.c_str(), static_cast<long long>(kServerSilence.count()));
+        return 1;
+      }
+      for (const ChildExit& e : supervisor->Poll()) {
+        spdlog::warn("{} exited with code {}; restarting it", e.name, e.code);
+      }
+      if (supervisor->restarts() != restarts_written) {
+        restarts_written = supervisor->restarts();
+        if (Status s = ReplaceFileAtomically(dir + "/processes", supervisor->Table()); !s.ok()) {
+          spdlog::error("{}", s.ToString());
+        }
+      }
+      if (now - last_line >= 30s) {
+        std::printf("%s  actors running, %d restarts\n", FormatClock(Seconds(now - start)).c_str(),
+                    supervisor->restarts());
+        std::fflush(stdout);
+        last_line = now;
+      }
+    }
+    return 0;
+  }
+
+  ActorsOptions options_;
+  std::string discovery_server_;  // resolved IPv4:port
+  double timeout_s_ = 10;
+  StopToken stop_;
 };
 
 struct ExperimentOptions {
@@ -633,6 +816,27 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--seed", train.seed,
                         "seed of the whole run (network initialisation, the actors' episodes and exploration, "
                         "replay sampling): actor.seed, learner.seed and replay.table.seed");
+  train_cmd->add_option("--listen", train.listen_port,
+                        "also serve the run on this port (a Fast DDS discovery server) to actor hosts that "
+                        "join it with trackgym actors --join THIS_HOST:PORT")
+      ->check(CLI::Range(1, 65535));
+  train_cmd->add_option("--remote-actors", train.remote_actors,
+                        "with --listen: actor ids kept for joining hosts (the Ape-X ladder spans --actors plus these)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str()
+      ->needs("--listen");
+  ActorsOptions actors;
+  CLI::App* actors_cmd =
+      cli.add_subcommand("actors", "run actors on this host for a run served elsewhere (trackgym train --listen)");
+  actors_cmd->add_option("--join", actors.join, "HOST:PORT of the server host's trackgym train --listen PORT")
+      ->required();
+  actors_cmd->add_option("--count", actors.count, "actors on this host")->check(CLI::Range(1, 256))->capture_default_str();
+  actors_cmd->add_option("--dir", actors.dir, "where the run's config and the actors' logs go (default: runs/join-<run id>)");
+  actors_cmd->add_option("--domain", actors.domain_id, "the server's DDS domain (transport.domain_id)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  actors_cmd->add_option("--run", actors.run_id, "the run id, when the server serves several");
+  actors_cmd->add_option("--timeout", actors.timeout, "how long to wait for the server: 10s, 1m")->capture_default_str();
   cli.add_subcommand("play", "re-publish a logged experience stream (trackgym-play; see trackgym play --help)");
   ExperimentOptions experiment;
   CLI::App* experiment_cmd =
@@ -666,6 +870,11 @@ int main(int argc, char** argv) {
     if (train_cmd->parsed()) {
       trackgym::InitLogging({}, "trackgym-train");
       TrainApp app(train);
+      return trackgym::RunUntilShutdownSignal(app);
+    }
+    if (actors_cmd->parsed()) {
+      trackgym::InitLogging({}, "trackgym-actors");
+      ActorsApp app(actors);
       return trackgym::RunUntilShutdownSignal(app);
     }
     if (experiment_cmd->parsed()) {

@@ -15,7 +15,10 @@ namespace trackgym {
 namespace {
 
 using testing::MakeEpisodeResult;
+using testing::MakeJoinGrant;
+using testing::MakeJoinRequest;
 using testing::MakePriorityUpdate;
+using testing::MakeRunInvitation;
 using testing::MakeSampleBatch;
 using testing::MakeSampleRequest;
 using testing::MakeSequence;
@@ -195,6 +198,37 @@ TEST(TelemetryValidation, EpisodeResults) {
   auto result = MakeEpisodeResult(1, 1);
   result.termination(42);
   EXPECT_EQ(ValidateEpisodeResult(result), "unknown termination");
+}
+
+TEST(LobbyValidation, InvitationsRequestsAndGrants) {
+  EXPECT_EQ(ValidateRunInvitation(MakeRunInvitation(1, 1)), "");
+  auto invitation = MakeRunInvitation(1, 1);
+  invitation.run_id("run/../x");
+  EXPECT_EQ(ValidateRunInvitation(invitation), "bad run id");
+  invitation = MakeRunInvitation(1, 1);
+  invitation.config_yaml(std::string((1 << 20) + 1, 'a'));
+  EXPECT_EQ(ValidateRunInvitation(invitation), "config missing or over 1 MB");
+  invitation = MakeRunInvitation(1, 1);
+  invitation.free_slots(invitation.actor_slots() + 1);
+  EXPECT_EQ(ValidateRunInvitation(invitation), "actor slots out of range");
+
+  EXPECT_EQ(ValidateJoinRequest(MakeJoinRequest(1, 1)), "");
+  auto request = MakeJoinRequest(1, 1);
+  request.count(257);
+  EXPECT_EQ(ValidateJoinRequest(request), "more than 256 actors asked");
+  request = MakeJoinRequest(1, 1);
+  request.host("");
+  EXPECT_EQ(ValidateJoinRequest(request), "bad host name");
+
+  EXPECT_EQ(ValidateJoinGrant(MakeJoinGrant(1, 1)), "");
+  auto grant = MakeJoinGrant(1, 1);
+  grant.actor_ids().push_back(grant.num_actors());
+  EXPECT_EQ(ValidateJoinGrant(grant), "actor id beyond the ladder");
+  grant = MakeJoinGrant(1, 1);
+  grant.refusal("no free slot");
+  EXPECT_EQ(ValidateJoinGrant(grant), "neither actor ids nor a refusal, or both");
+  grant.actor_ids().clear();
+  EXPECT_EQ(ValidateJoinGrant(grant), "");
 }
 
 }  // namespace

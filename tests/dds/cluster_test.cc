@@ -591,5 +591,28 @@ TEST_F(ClusterTest, TrainsFromALoggedStreamAloneWithoutStalling) {
   EXPECT_FALSE(CompleteCheckpoints(run + "/best", "MANIFEST").empty()) << "the final checkpoint was evaluated";
 }
 
+// An actor host pointed at an address where no run is served says so within
+// its timeout, naming the address; one that cannot even be resolved, at once.
+TEST_F(ClusterTest, AnActorHostPointedAtADeadAddressFailsFastNamingIt) {
+  TempDir tmp;
+  const std::string log = tmp.path() + "/actors.log";
+  const auto start = std::chrono::steady_clock::now();
+  auto actors = Launch("actors --join 127.0.0.1:9 --count 1 --timeout 3s --domain " +
+                           std::to_string(domains::kDeadServer) + " --dir " + tmp.path() + "/join",
+                       log);
+  EXPECT_EQ(actors->Wait(30s), 1) << ReadTextFile(log);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 15s);
+  EXPECT_NE(ReadTextFile(log).find("no TrackGym run answered at 127.0.0.1:9 (domain " +
+                                   std::to_string(domains::kDeadServer) + ") within 0:03"),
+            std::string::npos)
+      << ReadTextFile(log);
+  EXPECT_FALSE(fs::exists(tmp.path() + "/join"));  // nothing written for a run it never found
+
+  auto unresolvable = Launch("actors --join no-such-host.invalid:11811", log);
+  EXPECT_EQ(unresolvable->Wait(30s), 2) << ReadTextFile(log);
+  EXPECT_NE(ReadTextFile(log).find("cannot resolve host 'no-such-host.invalid'"), std::string::npos)
+      << ReadTextFile(log);
+}
+
 }  // namespace
 }  // namespace trackgym::testing

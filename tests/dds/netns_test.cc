@@ -1,14 +1,21 @@
-// Across machines, emulated: replay server, learner and a Fast DDS discovery
-// server in one network namespace, an actor in another, joined by a veth
-// pair; shared memory off, so everything crosses the link. Experience must
-// reach the learner and weights the actor. Namespaces, link and addresses
-// exist only for the test. Skips when namespaces cannot be created.
+// Across machines, emulated: the server side in one network namespace, actors
+// in another, joined by a veth pair; shared memory off, so everything crosses
+// the link. Experience must reach the learner and weights the actors. First
+// the bare processes (replay server, learner, discovery server, an actor),
+// then the two commands users run (trackgym train --listen on the server
+// host, trackgym actors --join on an actor host). Namespaces, link and
+// addresses exist only for the test. Skips when namespaces cannot be created.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <thread>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <regex>
+#include <sstream>
 
 #include "child_process.h"
 #include "log_guard.h"
@@ -18,6 +25,8 @@
 
 namespace trackgym::testing {
 namespace {
+
+namespace fs = std::filesystem;
 
 using namespace std::chrono_literals;
 
@@ -113,6 +122,91 @@ TEST_F(NetnsTest, SequencesAndWeightsCrossBetweenNamespacesThroughADiscoveryServ
   EXPECT_EQ(replay.Wait(60s), 0);
   server.Signal(SIGINT);
   EXPECT_TRUE(server.Wait(10s).has_value());
+}
+
+// The lines of a config.yaml but its transport.discovery_server, which
+// differs by design between the server host and a joined host.
+std::string WithoutDiscoveryServer(const std::string& yaml) {
+  std::istringstream in(yaml);
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    if (line.find("discovery_server:") == std::string::npos) kept += line + "\n";
+  }
+  return kept;
+}
+
+// "actor-1 4242" lines of a processes table → the pid of `name`, or -1.
+int PidIn(const std::string& table, const std::string& name) {
+  std::smatch m;
+  if (!std::regex_search(table, m, std::regex("(^|\n)" + name + " (\\d+)"))) return -1;
+  return std::stoi(m[2]);
+}
+
+TEST_F(NetnsTest, ActorHostsJoinAServedRunWithItsConfigSurviveAKilledActorAndStopWithIt) {
+  NamespacePair net;
+  if (!net.ok()) GTEST_SKIP() << "cannot create network namespaces and a veth pair here (needs root or CAP_NET_ADMIN)";
+  TempDir tmp;
+  const std::string run = tmp.path() + "/run", join = tmp.path() + "/join";
+  const std::string domain = std::to_string(domains::kNetnsJoin);
+  ChildProcess server(Logged(
+      net.In(net.server(), {TRACKGYM_PATH, "train", "--config", std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml",
+                            "--set", "transport.domain_id=" + domain, "--set", "training.evaluation.episodes=0",
+                            "--actors", "0", "--listen", "21813", "--remote-actors", "3", "--duration", "10m",
+                            "--run-dir", run}),
+      tmp.path() + "/train.log"));
+  // The actor host runs where a configs/basic.yaml of another model lies: it must not matter.
+  fs::create_directories(tmp.path() + "/elsewhere/configs");
+  std::ofstream(tmp.path() + "/elsewhere/configs/basic.yaml") << "model:\n  width: 999\n";
+  std::string command = "cd '" + tmp.path() + "/elsewhere' && exec";
+  for (const auto& a : net.In(net.actors(), {TRACKGYM_PATH, "actors", "--join",
+                                             std::string(NamespacePair::kServerAddress) + ":21813", "--count", "2",
+                                             "--domain", domain, "--dir", join, "--timeout", "60s"})) {
+    command += " '" + a + "'";
+  }
+  ChildProcess actors({"/bin/sh", "-c", command + " > " + tmp.path() + "/actors.log 2>&1"});
+  const auto logs = [&] {
+    return "train log:\n" + ReadTextFile(tmp.path() + "/train.log") + "\nactors log:\n" +
+           ReadTextFile(tmp.path() + "/actors.log") + "\nlearner log:\n" + ReadTextFile(run + "/logs/learner.log") +
+           "\nremote actor-1 log:\n" + ReadTextFile(join + "/logs/actor-1.log");
+  };
+  std::optional<int> actors_exit;
+  const bool trained = PollUntil([&] {
+    if ((actors_exit = actors.Wait(0ms))) return true;  // gave up: no use waiting
+    const std::string m = ReadTextFile(run + "/metrics.jsonl");
+    const size_t at = m.rfind("\"updates\":");
+    return at != std::string::npos && std::stod(m.substr(at + 10)) >= 5;
+  }, 240s);
+  ASSERT_TRUE(trained && !actors_exit) << logs();
+  // The remote actors run the server's config, not a local file.
+  EXPECT_EQ(WithoutDiscoveryServer(ReadTextFile(join + "/config.yaml")),
+            WithoutDiscoveryServer(ReadTextFile(run + "/config.yaml")));
+  EXPECT_NE(ReadTextFile(join + "/config.yaml").find(std::string("discovery_server: ") +
+                                                      NamespacePair::kServerAddress + ":21813"),
+            std::string::npos);
+  EXPECT_NE(ReadTextFile(tmp.path() + "/train.log").find("joined with 2 actors (ids 0, 1)"), std::string::npos)
+      << logs();
+
+  // A remote actor killed with SIGKILL is restarted by its host.
+  const int killed = PidIn(ReadTextFile(join + "/processes"), "actor-0");
+  ASSERT_GT(killed, 0) << ReadTextFile(join + "/processes");
+  ASSERT_EQ(::kill(killed, SIGKILL), 0);
+  ASSERT_TRUE(PollUntil([&] {
+    const int pid = PidIn(ReadTextFile(join + "/processes"), "actor-0");
+    return pid > 0 && pid != killed;
+  }, 30s)) << logs();
+  EXPECT_NE(ReadTextFile(tmp.path() + "/actors.log").find("actor-0 exited with code 137; restarting it"),
+            std::string::npos);
+  std::this_thread::sleep_for(3s);  // a weights broadcast after those updates
+
+  // Ctrl-C on the server ends the run on both hosts.
+  server.Signal(SIGINT);
+  EXPECT_EQ(actors.Wait(60s), 0) << logs();
+  EXPECT_EQ(server.Wait(180s), 0) << logs();
+  EXPECT_NE(ReadTextFile(tmp.path() + "/actors.log").find("the run ended"), std::string::npos) << logs();
+  std::smatch m;
+  const std::string actor_log = ReadTextFile(join + "/logs/actor-1.log");
+  ASSERT_TRUE(std::regex_search(actor_log, m, std::regex(R"(weights version (\d+) \((\d+) applied\))"))) << logs();
+  EXPECT_GT(std::stoul(m[1]), 1u) << logs();  // version 1 is the learner's initial broadcast
 }
 
 }  // namespace

@@ -192,4 +192,39 @@ msg::Curriculum MakeCurriculum(uint64_t seed, uint64_t index) {
   return c;
 }
 
+msg::RunInvitation MakeRunInvitation(uint64_t seed, uint64_t index) {
+  SplitMix64 rng(seed, index);
+  msg::RunInvitation i;
+  i.schema_version(msg::WIRE_SCHEMA_VERSION);
+  i.run_id("run-" + std::to_string(index));
+  i.server_host("server-" + std::to_string(seed));
+  i.config_yaml("transport:\n  domain_id: " + std::to_string(rng.Next() % 200) + "\n");
+  i.ended(index % 2 == 1);
+  i.actor_slots(6);
+  i.free_slots(static_cast<uint32_t>(index % 7));
+  return i;
+}
+
+msg::JoinRequest MakeJoinRequest(uint64_t seed, uint64_t index) {
+  SplitMix64 rng(seed, index);
+  msg::JoinRequest r;
+  r.schema_version(msg::WIRE_SCHEMA_VERSION);
+  r.run_id("run-" + std::to_string(seed));
+  r.request_id(rng.Next());
+  r.host("host-" + std::to_string(index));
+  r.count(static_cast<uint32_t>(1 + index % 4));
+  return r;
+}
+
+msg::JoinGrant MakeJoinGrant(uint64_t seed, uint64_t index) {
+  SplitMix64 rng(seed, index);
+  msg::JoinGrant g;
+  g.schema_version(msg::WIRE_SCHEMA_VERSION);
+  g.run_id("run-" + std::to_string(seed));
+  g.request_id(rng.Next());
+  g.num_actors(8);
+  g.actor_ids({static_cast<uint32_t>(2 + index % 3), static_cast<uint32_t>(5 + index % 3)});
+  return g;
+}
+
 }  // namespace trackgym::testing

@@ -27,4 +27,6 @@ inline constexpr int kUndecodableTogether = 180;
 inline constexpr int kFullDisk = 181;
 inline constexpr int kKilledLauncher = 182;
 inline constexpr int kFromLog = 183;
+inline constexpr int kNetnsJoin = 184;
+inline constexpr int kDeadServer = 185;
 }  // namespace trackgym::testing::domains

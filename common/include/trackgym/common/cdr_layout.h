@@ -16,6 +16,7 @@
 // layout here and its .idl drift apart.
 
 #include <trackgym/msg/Experience.h>
+#include <trackgym/msg/Lobby.h>
 #include <trackgym/msg/Sampling.h>
 #include <trackgym/msg/Telemetry.h>
 #include <trackgym/msg/Weights.h>
@@ -53,6 +54,9 @@ template <> const CdrStruct& CdrLayoutOf<msg::PriorityUpdate>();
 template <> const CdrStruct& CdrLayoutOf<msg::EpisodeResult>();
 template <> const CdrStruct& CdrLayoutOf<msg::Curriculum>();
 template <> const CdrStruct& CdrLayoutOf<msg::ProcessStatus>();
+template <> const CdrStruct& CdrLayoutOf<msg::RunInvitation>();
+template <> const CdrStruct& CdrLayoutOf<msg::JoinRequest>();
+template <> const CdrStruct& CdrLayoutOf<msg::JoinGrant>();
 
 // Empty when `payload` (4-byte encapsulation header first, plain CDR, either
 // byte order) holds a complete encoding of `layout`; else why not, naming the

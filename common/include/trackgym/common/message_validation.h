@@ -7,6 +7,7 @@
 // frames are not decoded (zstd frames are checked by their header).
 
 #include <trackgym/msg/Experience.h>
+#include <trackgym/msg/Lobby.h>
 #include <trackgym/msg/Sampling.h>
 #include <trackgym/msg/Telemetry.h>
 #include <trackgym/msg/Weights.h>
@@ -60,5 +61,10 @@ std::string ValidatePriorityUpdate(const msg::PriorityUpdate& update,
 std::string ValidateEpisodeResult(const msg::EpisodeResult& result);
 std::string ValidateProcessStatus(const msg::ProcessStatus& status);
 std::string ValidateCurriculum(const msg::Curriculum& curriculum);
+// The lobby of a served run (idl/Lobby.idl): a run id of the allowed
+// characters, a config of at most 1 MB, at most 256 actors asked or granted.
+std::string ValidateRunInvitation(const msg::RunInvitation& invitation);
+std::string ValidateJoinRequest(const msg::JoinRequest& request);
+std::string ValidateJoinGrant(const msg::JoinGrant& grant);
 
 }  // namespace trackgym

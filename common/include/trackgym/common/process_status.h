@@ -17,6 +17,9 @@ using Counters = std::vector<std::pair<std::string, double>>;
 msg::ProcessStatus MakeProcessStatus(const std::string& role, const std::string& instance, double uptime_s,
                                      const Counters& counters);
 
+// This host's name (gethostname), as heartbeats carry it.
+std::string HostName();
+
 // The counter's value, or `fallback` when the status has none of that name.
 double CounterValue(const msg::ProcessStatus& status, const std::string& name, double fallback = 0);
 

@@ -3,6 +3,7 @@
 // writers and readers (deploy/dds/trackgym_profiles.xml).
 
 #include <trackgym/msg/ExperiencePubSubTypes.h>
+#include <trackgym/msg/LobbyPubSubTypes.h>
 #include <trackgym/msg/SamplingPubSubTypes.h>
 #include <trackgym/msg/TelemetryPubSubTypes.h>
 #include <trackgym/msg/WeightsPubSubTypes.h>
@@ -52,6 +53,18 @@ template <>
 struct MessageTraits<msg::ProcessStatus> {
   using PubSubType = GuardedPubSubType<msg::ProcessStatus, msg::ProcessStatusPubSubType>;
 };
+template <>
+struct MessageTraits<msg::RunInvitation> {
+  using PubSubType = GuardedPubSubType<msg::RunInvitation, msg::RunInvitationPubSubType>;
+};
+template <>
+struct MessageTraits<msg::JoinRequest> {
+  using PubSubType = GuardedPubSubType<msg::JoinRequest, msg::JoinRequestPubSubType>;
+};
+template <>
+struct MessageTraits<msg::JoinGrant> {
+  using PubSubType = GuardedPubSubType<msg::JoinGrant, msg::JoinGrantPubSubType>;
+};
 
 namespace topics {
 // Loss-free bounded streams: RELIABLE, KEEP_ALL, bounded resources → back-pressure.
@@ -73,6 +86,15 @@ inline constexpr TopicSpec kPriorityUpdates{"trackgym/priority_updates", "reques
 // Heartbeats: the newest status of each process, late joiners included.
 inline constexpr TopicSpec kStatus{"trackgym/status", "latest_value_writer",
                                    "latest_value_reader"};
+// Joining a served run (trackgym train --listen), in the default partition.
+// Latest values: a lost request or grant is made good by the next renewal,
+// and a reader that never takes cannot block the server.
+inline constexpr TopicSpec kRunInvitation{"trackgym/lobby/invitation", "latest_value_writer",
+                                          "latest_value_reader"};
+inline constexpr TopicSpec kJoinRequests{"trackgym/lobby/join_requests", "latest_value_writer",
+                                         "latest_value_reader"};
+inline constexpr TopicSpec kJoinGrants{"trackgym/lobby/join_grants", "latest_value_writer",
+                                       "latest_value_reader"};
 }  // namespace topics
 
 }  // namespace trackgym

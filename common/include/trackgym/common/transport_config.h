@@ -55,6 +55,10 @@ struct TransportConfig {
 // The DDS partition of a run's traffic: "" for an empty run id.
 std::string RunPartition(const std::string& run_id);
 
+// The transport of a served run's lobby (idl/Lobby.idl): `transport` in the
+// default partition (a joining host knows no run id yet), over UDP.
+TransportConfig LobbyTransport(TransportConfig transport);
+
 // A new run id: 16 random hex digits.
 std::string NewRunId();
 
