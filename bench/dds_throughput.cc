@@ -3,10 +3,14 @@
 // experience profile), validation on, as the replay server will receive.
 //
 //   dds_throughput [--writers 2] [--messages 5000] [--height 25] [--width 75] [--zstd] [--domain 200]
+//                  [--udp] [--secure DIR]
 //
 // Frames are random pixels (incompressible), sent raw or, with --zstd,
 // zstd-coded by the writer as actors send them (same size: zstd cannot
 // shrink them).
+//
+// --secure DIR: DDS Security (authenticated, access-controlled, encrypted) with
+// the actor and replay identities in DIR, made there first if missing.
 //
 // Prints messages/s, MB/s and how many messages were lost (must be 0).
 
@@ -43,14 +47,16 @@ struct Options {
   uint16_t width = 75;
   bool zstd = false;
   bool udp = false;  // UDP loopback only, no shared memory
+  std::string secure_dir;  // DDS Security files (trackgym certs init)
   int writer_seed = -1;  // >= 0: this process is a writer
 };
 
-std::shared_ptr<trackgym::DdsParticipant> Join(const Options& o) {
+std::shared_ptr<trackgym::DdsParticipant> Join(const Options& o, trackgym::SecurityRole role) {
   trackgym::TransportConfig config;
   config.domain_id = o.domain;
   config.shared_memory = !o.udp;
-  return std::make_shared<trackgym::DdsParticipant>(config, "dds_throughput");
+  config.security.dir = o.secure_dir;
+  return std::make_shared<trackgym::DdsParticipant>(config, "dds_throughput", role);
 }
 
 trackgym::testing::SequenceShape Shape(const Options& o) {
@@ -63,7 +69,7 @@ trackgym::testing::SequenceShape Shape(const Options& o) {
 }
 
 int RunWriter(const Options& o) {
-  auto participant = Join(o);
+  auto participant = Join(o, trackgym::SecurityRole::kActor);
   trackgym::TopicWriter<Sequence> writer(participant, trackgym::topics::kExperience);
   if (!writer.WaitForReaders(1, 30s).ok()) return 2;
   Sequence message = trackgym::testing::MakeSequence(static_cast<uint64_t>(o.writer_seed), 0, Shape(o));
@@ -84,6 +90,7 @@ pid_t SpawnWriter(const char* self, const Options& o, int seed) {
                                 "--width",       std::to_string(o.width)};
   if (o.zstd) args.push_back("--zstd");
   if (o.udp) args.push_back("--udp");
+  if (!o.secure_dir.empty()) args.insert(args.end(), {"--secure", o.secure_dir});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -93,7 +100,10 @@ pid_t SpawnWriter(const char* self, const Options& o, int seed) {
 }
 
 int RunReader(const char* self, const Options& o) {
-  auto participant = Join(o);
+  if (!o.secure_dir.empty() && !std::filesystem::exists(o.secure_dir + "/ca.cert.pem")) {
+    trackgym::CreateSecurityFiles(o.secure_dir);
+  }
+  auto participant = Join(o, trackgym::SecurityRole::kReplay);
   trackgym::TopicReader<Sequence> reader(participant, trackgym::topics::kExperience,
                                          [](const Sequence& s) { return trackgym::ValidateSequence(s); });
   std::vector<pid_t> pids;
@@ -139,6 +149,7 @@ int main(int argc, char** argv) {
   cli.add_option("--width", o.width, "frame width");
   cli.add_flag("--zstd", o.zstd, "zstd-coded frames (as actors send them) instead of raw");
   cli.add_flag("--udp", o.udp, "UDP loopback only (transport.shared_memory: false)");
+  cli.add_option("--secure", o.secure_dir, "DDS Security with the identities in this directory (made if missing)");
   cli.add_option("--writer-seed", o.writer_seed)->group("");  // internal: writer role
   CLI11_PARSE(cli, argc, argv);
   trackgym::LoggingConfig logging;

@@ -17,6 +17,7 @@ add_library(trackgym_common STATIC
   src/process_status.cc
   src/record_file.cc
   src/run_directory_lock.cc
+  src/security_files.cc
   src/status.cc
   src/transport_config.cc
   src/wire_enums.cc

@@ -19,6 +19,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # multi-machine test (network namespaces)
   iproute2 procps
+  # DDS Security identities (trackgym certs init, trackgym train --secure)
+  openssl
   # fuzzing (bench/fuzz.sh: libFuzzer is clang's)
   clang libclang-rt-14-dev
 )

@@ -47,7 +47,7 @@ class ActorApp : public Application {
         instance_("actor-" + std::to_string(actor_id)),
         runner_(config, actor_id, ExplorationSeed(config.actor.seed, actor_id)),
         epsilon_(config.actor, actor_id, num_actors),
-        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_)),
+        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_, SecurityRole::kActor)),
         experience_(participant_, topics::kExperience),
         results_(participant_, topics::kEpisodeResults),
         status_(participant_, topics::kStatus),

@@ -87,7 +87,7 @@ std::string ResolveProfilesFile(const std::string& configured) {
   return std::string(TRACKGYM_SOURCE_DEPLOY_DIR) + "/dds/" + kProfilesName;
 }
 
-DdsParticipant::DdsParticipant(const TransportConfig& config, const std::string& name)
+DdsParticipant::DdsParticipant(const TransportConfig& config, const std::string& name, SecurityRole role)
     : config_(config), profiles_file_(ResolveProfilesFile(config.profiles_file)) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (!std::filesystem::is_regular_file(profiles_file_)) {
@@ -105,6 +105,11 @@ DdsParticipant::DdsParticipant(const TransportConfig& config, const std::string&
   qos.name(name + "@" + std::to_string(getpid()));
   ConfigureTransports(config, &qos);
   ConfigureDiscovery(config, &qos);
+  if (!config.security.dir.empty()) {
+    for (const auto& [key, value] : SecurityProperties(config.security.dir, role)) {
+      qos.properties().properties().emplace_back(key, value);
+    }
+  }
 
   participant_ = factory->create_participant(config.domain_id, qos);
   if (participant_ == nullptr) {

@@ -30,12 +30,15 @@ namespace {
 // - endpoints of another run (another DDS partition) do not match ours, and
 //   Fast DDS warns once per pair when it discovers them;
 // - deleting a reader still matched to a writer Fast DDS takes to be in
-//   this process unmatches them first, and says so.
+//   this process unmatches them first, and says so;
+// - with DDS Security, submessages that arrive while two participants are
+//   still exchanging keys cannot be decoded yet (they are resent).
 bool IsBenignFastDdsWarning(const std::string& message) {
   return message.find("Full WriterCache") != std::string::npos ||
          message.find("Buffer is being invalidated") != std::string::npos ||
          message.find("Different Partitions") != std::string::npos ||
-         message.find("Automatically unmatching on ~WriterProxy") != std::string::npos;
+         message.find("Automatically unmatching on ~WriterProxy") != std::string::npos ||
+         message.find("No key material yet") != std::string::npos;
 }
 
 class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {

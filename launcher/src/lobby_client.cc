@@ -22,7 +22,7 @@ uint64_t RandomRequestId() {
 LobbyClient::LobbyClient(const TransportConfig& transport, std::string host)
     : host_(std::move(host)),
       request_id_(RandomRequestId()),
-      participant_(std::make_shared<DdsParticipant>(LobbyTransport(transport), "trackgym-join")),
+      participant_(std::make_shared<DdsParticipant>(LobbyTransport(transport), "trackgym-join", SecurityRole::kLauncher)),
       invitations_(participant_, topics::kRunInvitation,
                    [](const msg::RunInvitation& i) { return ValidateRunInvitation(i); }, 4),
       requests_(participant_, topics::kJoinRequests),

@@ -17,7 +17,7 @@ LobbyServer::LobbyServer(const TransportConfig& transport, const std::string& co
     : run_id_(transport.run_id),
       config_yaml_(config_yaml),
       slots_(local_actors, remote_slots, kLeaseDuration),
-      participant_(std::make_shared<DdsParticipant>(LobbyTransport(transport), "trackgym-lobby")),
+      participant_(std::make_shared<DdsParticipant>(LobbyTransport(transport), "trackgym-lobby", SecurityRole::kLauncher)),
       invitations_(participant_, topics::kRunInvitation),
       requests_(participant_, topics::kJoinRequests, [](const msg::JoinRequest& r) { return ValidateJoinRequest(r); },
                 64),

@@ -147,6 +147,7 @@ struct TrainOptions {
   bool log_experience = false;
   std::optional<int> listen_port;  // also serve the run to joining hosts (trackgym actors --join)
   int remote_actors = 4;           // actor ids kept for them
+  bool secure = false;             // DDS Security with a run-local CA and identities
 };
 
 // --seed and --init-from as config overrides, before the user's own --set.
@@ -199,6 +200,11 @@ class TrainApp : public Application {
     }
     fs::create_directories(run_dir_);
     if (Status s = RunDirectoryLock::Acquire(run_dir_, &lock_); !s.ok()) throw std::runtime_error(s.message());
+    if (options.secure && config_.transport.security.dir.empty()) {
+      const std::string dir = fs::absolute(run_dir_ + "/security").lexically_normal().string();
+      if (!fs::exists(dir + "/ca.cert.pem")) CreateSecurityFiles(dir);
+      config_.transport.security.dir = dir;  // in config.yaml: --resume stays secure
+    }
     // The run's identity scopes all its DDS traffic; config.yaml keeps it for --resume.
     if (config_.transport.run_id.empty()) config_.transport.run_id = NewRunId();
     if (config_.replay.checkpoint_dir.empty()) config_.replay.checkpoint_dir = run_dir_ + "/replay_checkpoints";
@@ -228,7 +234,7 @@ class TrainApp : public Application {
       }
     }
     launcher_transport_ = transport;
-    participant_ = std::make_shared<DdsParticipant>(transport, "trackgym-train");
+    participant_ = std::make_shared<DdsParticipant>(transport, "trackgym-train", SecurityRole::kLauncher);
     status_ = std::make_unique<TopicReader<msg::ProcessStatus>>(
         participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
     if (config_.training.evaluation.episodes > 0) evaluator_ = std::make_unique<CheckpointEvaluator>(config_, run_dir_);
@@ -825,6 +831,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str()
       ->needs("--listen");
+  train_cmd->add_flag("--secure", train.secure,
+                      "DDS Security: make a CA and per-role identities in RUN_DIR/security (trackgym certs init) "
+                      "and run every process authenticated, access-controlled and encrypted");
+  std::string certs_dir;
+  CLI::App* certs_cmd = cli.add_subcommand("certs", "DDS Security identities and permissions (transport.security.dir)");
+  certs_cmd->require_subcommand(1);
+  CLI::App* certs_init = certs_cmd->add_subcommand(
+      "init", "make a CA, per-role identities (replay, learner, actor, launcher, tools), governance and permissions");
+  certs_init->add_option("dir", certs_dir, "where they go")->required();
   ActorsOptions actors;
   CLI::App* actors_cmd =
       cli.add_subcommand("actors", "run actors on this host for a run served elsewhere (trackgym train --listen)");
@@ -871,6 +886,16 @@ int main(int argc, char** argv) {
       trackgym::InitLogging({}, "trackgym-train");
       TrainApp app(train);
       return trackgym::RunUntilShutdownSignal(app);
+    }
+    if (certs_init->parsed()) {
+      if (fs::exists(fs::path(certs_dir) / "ca.cert.pem")) {
+        throw std::runtime_error(certs_dir + " already holds a CA; a new one would lock out every identity it signed");
+      }
+      trackgym::CreateSecurityFiles(certs_dir);
+      std::printf("DDS Security files in %s: set transport.security.dir=%s (give each host the CA certificate, "
+                  "governance.p7s and its roles' .cert.pem, .key.pem and .permissions.p7s; keep ca.key.pem)\n",
+                  certs_dir.c_str(), fs::absolute(certs_dir).c_str());
+      return 0;
     }
     if (actors_cmd->parsed()) {
       trackgym::InitLogging({}, "trackgym-actors");

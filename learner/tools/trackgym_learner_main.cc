@@ -85,7 +85,7 @@ class LearnerApp : public Application {
         checkpoint_dir_(run_dir_ + "/checkpoints"),
         learner_(config.model, config.learner),
         curriculum_(config.training.curriculum, config.env.curriculum.level, config.env.curriculum.max_level),
-        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-learner")),
+        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-learner", SecurityRole::kLearner)),
         requests_(participant_, topics::kSampleRequests),
         batches_(participant_, topics::kSampleBatches,
                  [](const msg::SampleBatch& b) { return ValidateSampleBatch(b); },

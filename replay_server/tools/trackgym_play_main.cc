@@ -35,7 +35,7 @@ struct PlayConfig {
 class PlayApp : public Application {
  public:
   PlayApp(const PlayConfig& config, std::string log, double rate, int readers)
-      : participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-play")),
+      : participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-play", SecurityRole::kActor)),
         writer_(participant_, topics::kExperience),
         log_(std::move(log)),
         rate_(rate),

@@ -25,7 +25,7 @@ class ReplayApp : public Application {
  public:
   ReplayApp(const TrackGymConfig& config, bool restore, const std::string& preload)
       : table_(config.replay.table),
-        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-replay")) {
+        participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-replay", SecurityRole::kReplay)) {
     if (restore) {
       const std::string& dir = config.replay.checkpoint_dir;
       Status refused;

@@ -29,6 +29,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/run_directory_lock.h"
 #include "trackgym/common/topic_reader.h"
+#include "trackgym/common/topic_writer.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/replay/experience_log.h"
@@ -612,6 +613,47 @@ TEST_F(ClusterTest, AnActorHostPointedAtADeadAddressFailsFastNamingIt) {
   EXPECT_EQ(unresolvable->Wait(30s), 2) << ReadTextFile(log);
   EXPECT_NE(ReadTextFile(log).find("cannot resolve host 'no-such-host.invalid'"), std::string::npos)
       << ReadTextFile(log);
+}
+
+// DDS Security (trackgym train --secure): the run trains authenticated and
+// encrypted; a participant without an identity from the run's CA hears
+// nothing and matches nothing; an actor's identity cannot publish weights.
+TEST_F(ClusterTest, ASecureRunTrainsWhileOutsidersReachNothingAndActorsCannotPublishWeights) {
+  TempDir tmp;
+  const std::string run = tmp.path() + "/run";
+  auto train = Launch("train --config " + std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml" +
+                          " --set transport.domain_id=" + std::to_string(domains::kSecure) +
+                          " --set training.evaluation.episodes=0 --secure --actors 1 --duration 10m --run-dir " + run,
+                      tmp.path() + "/train.out");
+  const auto out = [&] { return ReadTextFile(tmp.path() + "/train.out") + ReadTextFile(run + "/logs/learner.log"); };
+  ASSERT_TRUE(PollUntil([&] { return train->Wait(0ms) || LastMetric(run + "/metrics.jsonl", "updates") >= 5; }, 180s));
+  ASSERT_FALSE(train->Wait(0ms).has_value()) << out();
+  const auto config = LoadConfig<TrackGymConfig>(run + "/config.yaml");
+  ASSERT_EQ(config.transport.security.dir, fs::absolute(run + "/security").lexically_normal().string());
+
+  TransportConfig outsider = config.transport;
+  outsider.security.dir.clear();
+  outsider.shared_memory = false;
+  auto plain = std::make_shared<DdsParticipant>(outsider, "outsider");
+  TopicReader<msg::ProcessStatus> status(plain, topics::kStatus,
+                                         [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); });
+  TopicWriter<msg::Weights> weights(plain, topics::kWeights);
+  std::this_thread::sleep_for(5s);
+  msg::ProcessStatus heard;
+  EXPECT_FALSE(status.Take(0ms, &heard).ok()) << "an unauthenticated reader heard " << heard.instance();
+  EXPECT_EQ(weights.matched_readers(), 0u);
+
+  TransportConfig insider = config.transport;
+  insider.shared_memory = false;
+  auto actor = std::make_shared<DdsParticipant>(insider, "rogue-actor", SecurityRole::kActor);
+  TopicWriter<msg::Sequence> experience(actor, topics::kExperience);  // what an actor may do
+  EXPECT_TRUE(experience.WaitForReaders(1, 30s).ok()) << "the replay server reads authenticated actors";
+  ExpectLogContaining("trackgym/weights topic not found in allow rule");  // Fast DDS says why it refused
+  ExpectLogContaining("Problem creating associated Writer");
+  EXPECT_THROW(TopicWriter<msg::Weights>(actor, topics::kWeights), std::runtime_error);
+
+  train->Signal(SIGINT);
+  EXPECT_EQ(train->Wait(180s), 0) << out();
 }
 
 }  // namespace

@@ -29,4 +29,5 @@ inline constexpr int kKilledLauncher = 182;
 inline constexpr int kFromLog = 183;
 inline constexpr int kNetnsJoin = 184;
 inline constexpr int kDeadServer = 185;
+inline constexpr int kSecure = 186;
 }  // namespace trackgym::testing::domains

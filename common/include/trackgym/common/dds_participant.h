@@ -21,6 +21,7 @@
 #include <mutex>
 #include <string>
 
+#include "trackgym/common/security_files.h"
 #include "trackgym/common/transport_config.h"
 
 namespace trackgym {
@@ -31,7 +32,9 @@ std::string ResolveProfilesFile(const std::string& configured);
 
 class DdsParticipant {
  public:
-  DdsParticipant(const TransportConfig& config, const std::string& name);
+  // `role`: whose identity and permissions it uses when
+  // config.security.dir is set (ignored otherwise).
+  DdsParticipant(const TransportConfig& config, const std::string& name, SecurityRole role = SecurityRole::kTools);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;

@@ -6,6 +6,19 @@
 
 namespace trackgym {
 
+struct SecurityConfig {
+  // A directory made by `trackgym certs init` (common/security_files.h):
+  // every participant authenticates with its role's identity from there,
+  // every topic is encrypted and access-controlled. Empty: plain DDS.
+  std::string dir;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("dir", &dir);
+  }
+  void Validate() const {}
+};
+
 struct TransportConfig {
   // DDS domain; processes only see each other within one domain. 0..232.
   int domain_id = 0;
@@ -36,6 +49,7 @@ struct TransportConfig {
   // a fresh one per run and --resume keeps it. Empty: the default
   // partition (tools and tests outside any run). Letters, digits, '-', '_'.
   std::string run_id;
+  SecurityConfig security;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -48,6 +62,7 @@ struct TransportConfig {
     a->Visit("udp_buffer_kb", &udp_buffer_kb);
     a->Visit("write_timeout_s", &write_timeout_s);
     a->Visit("run_id", &run_id);
+    a->Visit("security", &security);
   }
   void Validate() const;
 };
