@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
 
@@ -35,7 +37,8 @@ void LobbyServer::Poll(Clock::time_point now) {
     }
     if (lease.actor_ids.empty()) {
       spdlog::warn("host {} asked for {} actors: {}", request.host(), request.count(), lease.refusal);
-    } else if (slots_.RemoteActorsByHost() != before) {
+    } else if (const auto after = slots_.RemoteActorsByHost(); after != before) {
+      joined_hosts_[request.host()] = std::max(joined_hosts_[request.host()], after.at(request.host()));
       spdlog::info("host {} joined with {} actors (ids {})", request.host(), lease.actor_ids.size(),
                    ActorIdsText(lease.actor_ids));
     }

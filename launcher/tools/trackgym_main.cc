@@ -472,6 +472,13 @@ class TrainApp : public Application {
                   "weights_latency_ms_max %.1f\n",
                   sorted[sorted.size() / 2], sorted.back());
     }
+    if (lobby_ && !lobby_->JoinedHosts().empty()) {
+      std::string hosts;
+      for (const auto& [host, n] : lobby_->JoinedHosts()) {
+        hosts += (hosts.empty() ? "" : ", ") + host + " (" + std::to_string(n) + ")";
+      }
+      std::printf("actors joined from other hosts: %s\n", hosts.c_str());
+    }
     if (evaluator_ && evaluator_->best()) {
       const CheckpointEvaluation& b = *evaluator_->best();
       std::printf("best checkpoint: %s (update %lld: success %.0f%% over %d greedy episodes from seed %llu; "

@@ -22,6 +22,7 @@
 #include "test_domains.h"
 #include "text_file.h"
 #include "trackgym/common/poll_until.h"
+#include "trackgym/common/process_status.h"
 
 namespace trackgym::testing {
 namespace {
@@ -203,6 +204,9 @@ TEST_F(NetnsTest, ActorHostsJoinAServedRunWithItsConfigSurviveAKilledActorAndSto
   EXPECT_EQ(actors.Wait(60s), 0) << logs();
   EXPECT_EQ(server.Wait(180s), 0) << logs();
   EXPECT_NE(ReadTextFile(tmp.path() + "/actors.log").find("the run ended"), std::string::npos) << logs();
+  EXPECT_NE(ReadTextFile(tmp.path() + "/train.log").find("actors joined from other hosts: " + HostName() + " (2)"),
+            std::string::npos)
+      << logs();  // the namespaces share this host's name
   std::smatch m;
   const std::string actor_log = ReadTextFile(join + "/logs/actor-1.log");
   ASSERT_TRUE(std::regex_search(actor_log, m, std::regex(R"(weights version (\d+) \((\d+) applied\))"))) << logs();

@@ -35,6 +35,8 @@ class LobbyServer {
 
   int num_actors() const { return slots_.num_actors(); }
   std::map<std::string, int> RemoteActorsByHost() const { return slots_.RemoteActorsByHost(); }
+  // Every host that held actor ids during the run, with the most it held at once.
+  const std::map<std::string, int>& JoinedHosts() const { return joined_hosts_; }
 
   static constexpr std::chrono::seconds kAnnouncePeriod{2};
   static constexpr std::chrono::seconds kLeaseDuration{15};
@@ -50,6 +52,7 @@ class LobbyServer {
   TopicReader<msg::JoinRequest> requests_;
   TopicWriter<msg::JoinGrant> grants_;
   Clock::time_point next_announcement_{};
+  std::map<std::string, int> joined_hosts_;
 };
 
 }  // namespace trackgym::launcher
