@@ -60,6 +60,30 @@ TEST_F(EpisodeRunnerTest, EveryStepIsActedOnceAndItsSequencesCoverTheEpisode) {
   EXPECT_NE(final_one.step_end().back(), 0) << "the episode's end is in its last sequence";
 }
 
+// The replay server refuses sequences that do not fit ModelContractOf(its
+// config); every algorithm's actors must make ones that do (dqn_cnn sends
+// depth frames only and no LSTM state).
+TEST_F(EpisodeRunnerTest, EveryAlgorithmsSequencesFitItsRunsModelContract) {
+  for (const char* algorithm : {"double_dueling", "dueling", "double", "dqn", "dqn_cnn"}) {
+    TrackGymConfig config = TinyConfig();
+    config.learner.algorithm = algorithm;
+    config.Validate();
+    EpisodeRunner runner(config, 0, 1);
+    std::vector<msg::Sequence> sequences;
+    EpisodeHooks hooks;
+    hooks.before_act = [] { return uint64_t{1}; };
+    hooks.publish = [&](std::vector<msg::Sequence>&& completed) {
+      for (auto& s : completed) sequences.push_back(std::move(s));
+      return true;
+    };
+    ASSERT_TRUE(runner.Run(1, 2, 1.0, hooks).has_value()) << algorithm;
+    ASSERT_FALSE(sequences.empty()) << algorithm;
+    for (const auto& s : sequences) {
+      EXPECT_EQ(CheckSequenceFitsModel(s, ModelContractOf(config)), "") << algorithm;
+    }
+  }
+}
+
 TEST_F(EpisodeRunnerTest, HooksEndAnEpisodeEarly) {
   EpisodeRunner runner(TinyConfig(), 0, 1);
   int steps = 0;
