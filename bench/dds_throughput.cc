@@ -1,6 +1,7 @@
 // dds_throughput: experience-stream throughput of the TrackGym transport on
-// this machine: N writer processes → 1 reader, RELIABLE KEEP_ALL (the
-// experience profile), validation on, as the replay server will receive.
+// this machine: N writer processes → 1 reader, the actors' path (the
+// experience profile, at most 8 sequences in flight per writer until the
+// reader acknowledges them, as the replay server does), validation on.
 //
 //   dds_throughput [--writers 2] [--messages 5000] [--height 25] [--width 75] [--zstd] [--domain 200]
 //                  [--udp] [--secure DIR]
@@ -27,9 +28,10 @@
 
 #include "sample_messages.h"
 #include "trackgym/common/logging_config.h"
+#include "trackgym/common/experience_acknowledger.h"
+#include "trackgym/common/experience_publisher.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/topic_reader.h"
-#include "trackgym/common/topic_writer.h"
 
 extern char** environ;
 
@@ -70,12 +72,12 @@ trackgym::testing::SequenceShape Shape(const Options& o) {
 
 int RunWriter(const Options& o) {
   auto participant = Join(o, trackgym::SecurityRole::kActor);
-  trackgym::TopicWriter<Sequence> writer(participant, trackgym::topics::kExperience);
-  if (!writer.WaitForReaders(1, 30s).ok()) return 2;
+  trackgym::ExperiencePublisher writer(participant);
+  if (!writer.WaitForAcknowledgingReader(30s).ok()) return 2;
   Sequence message = trackgym::testing::MakeSequence(static_cast<uint64_t>(o.writer_seed), 0, Shape(o));
   for (int i = 0; i < o.messages; ++i) {
     message.episode_id(static_cast<uint64_t>(i));
-    if (!writer.Write(message).ok()) return 3;
+    if (!writer.Publish(message, 30s).ok()) return 3;
   }
   return writer.WaitForAcknowledgments(60s).ok() ? 0 : 4;
 }
@@ -106,6 +108,7 @@ int RunReader(const char* self, const Options& o) {
   auto participant = Join(o, trackgym::SecurityRole::kReplay);
   trackgym::TopicReader<Sequence> reader(participant, trackgym::topics::kExperience,
                                          [](const Sequence& s) { return trackgym::ValidateSequence(s); });
+  trackgym::ExperienceAcknowledger acknowledger(participant);  // as the replay server does
   std::vector<pid_t> pids;
   for (int w = 0; w < o.writers; ++w) pids.push_back(SpawnWriter(self, o, w + 1));
 
@@ -116,6 +119,7 @@ int RunReader(const char* self, const Options& o) {
   while (received < total && reader.Take(30s, &s).ok()) {
     if (received == 0) start = std::chrono::steady_clock::now();
     ++received;
+    (void)acknowledger.Acknowledge(s.actor_id(), s.episode_id(), s.sequence_index());
     for (const auto& f : s.depth_frames()) bytes += f.data().size();
     for (const auto& f : s.rgb_frames()) bytes += f.data().size();
   }

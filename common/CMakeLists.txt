@@ -7,6 +7,8 @@ add_library(trackgym_common STATIC
   src/config_error.cc
   src/config_loader.cc
   src/dds_participant.cc
+  src/experience_acknowledger.cc
+  src/experience_publisher.cc
   src/durable_file.cc
   src/frame_codec.cc
   src/guarded_pub_sub_type.cc

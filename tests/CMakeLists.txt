@@ -95,6 +95,12 @@ add_dependencies(hostile_traffic_tests trackgym-replay)
 trackgym_strict_warnings(hostile_traffic_tests)
 gtest_discover_tests(hostile_traffic_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The experience stream's flow control (publisher and acknowledgements), in one process.
+add_executable(experience_publisher_tests dds/experience_publisher_test.cc)
+target_link_libraries(experience_publisher_tests PRIVATE trackgym_test_support GTest::gtest_main)
+trackgym_strict_warnings(experience_publisher_tests)
+gtest_discover_tests(experience_publisher_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # Actor pieces: sequences, exploration, actor/learner input parity (no DDS).
 add_executable(actor_tests actor/actor_parts_test.cc actor/episode_runner_test.cc actor/sequence_builder_test.cc)
 target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor GTest::gtest_main)

@@ -22,6 +22,7 @@
 #include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/experience_publisher.h"
 #include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
@@ -48,7 +49,7 @@ class ActorApp : public Application {
         runner_(config, actor_id, ExplorationSeed(config.actor.seed, actor_id)),
         epsilon_(config.actor, actor_id, num_actors),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_, SecurityRole::kActor)),
-        experience_(participant_, topics::kExperience),
+        experience_(participant_),
         results_(participant_, topics::kEpisodeResults),
         status_(participant_, topics::kStatus),
         weights_(participant_, topics::kWeights, [](const msg::Weights& w) { return ValidateWeights(w); }, 2),
@@ -75,7 +76,8 @@ class ActorApp : public Application {
     }
     const double acting_s = Seconds(Clock::now() - acting_start);
     PublishStatus();
-    (void)experience_.WaitForAcknowledgments(5s);
+    // The last sequences reach the server unless its rate limiter holds them back.
+    (void)experience_.WaitForAcknowledgments(2s);
     spdlog::info("{}: {} episodes, {} env steps in {:.1f} s ({:.1f} env steps/s), {} sequences ({:.1f} s publishing), "
                  "weights version {} ({} applied)",
                  instance_, episodes_, runner_.env_steps(), acting_s,
@@ -141,7 +143,7 @@ class ActorApp : public Application {
     const auto start = Clock::now();
     for (auto& s : sequences) {
       while (true) {
-        const Status status = experience_.Write(s, 1000ms);
+        const Status status = experience_.Publish(s, 1000ms);
         if (status.ok()) break;
         if (stop_.stopped()) return false;
         if (status.code() != StatusCode::kTimeout) {
@@ -227,7 +229,7 @@ class ActorApp : public Application {
   EpisodeRunner runner_;
   EpsilonSchedule epsilon_;
   std::shared_ptr<DdsParticipant> participant_;
-  TopicWriter<msg::Sequence> experience_;
+  ExperiencePublisher experience_;
   TopicWriter<msg::EpisodeResult> results_;
   TopicWriter<msg::ProcessStatus> status_;
   TopicReader<msg::Weights> weights_;

@@ -27,6 +27,10 @@ const CdrStruct kSequence{{U32("schema_version"), U32("actor_id"), U64("episode_
      Structs("rgb_frames", kFrame), U32("vector_dim"), Seq("vector_obs", 4), Seq("actions", 1),
      Seq("rewards", 4), Seq("discounts", 4), Seq("step_end", 1), U32("initial_priority")}};
 
+const CdrStruct kActorAck{{U32("actor_id"), U64("episode_id"), U32("sequence_index")}};
+
+const CdrStruct kExperienceAcks{{U32("schema_version"), U64("server_incarnation"), Structs("acks", kActorAck)}};
+
 const CdrStruct kCounter{{Text("name"), U64("value")}};
 
 // Fixed-size fields are checked by size alone: a float reads like a u32.
@@ -177,6 +181,7 @@ template <> const CdrStruct& CdrLayoutOf<msg::PriorityUpdate>() { return kPriori
 template <> const CdrStruct& CdrLayoutOf<msg::EpisodeResult>() { return kEpisodeResult; }
 template <> const CdrStruct& CdrLayoutOf<msg::Curriculum>() { return kCurriculum; }
 template <> const CdrStruct& CdrLayoutOf<msg::ProcessStatus>() { return kProcessStatus; }
+template <> const CdrStruct& CdrLayoutOf<msg::ExperienceAcks>() { return kExperienceAcks; }
 template <> const CdrStruct& CdrLayoutOf<msg::RunInvitation>() { return kRunInvitation; }
 template <> const CdrStruct& CdrLayoutOf<msg::JoinRequest>() { return kJoinRequest; }
 template <> const CdrStruct& CdrLayoutOf<msg::JoinGrant>() { return kJoinGrant; }

@@ -223,6 +223,17 @@ std::string ValidateCurriculum(const msg::Curriculum& c) {
   return "";
 }
 
+std::string ValidateExperienceAcks(const msg::ExperienceAcks& a) {
+  if (a.schema_version() != msg::WIRE_SCHEMA_VERSION) return kBadSchema;
+  if (a.acks().size() > kMaxAcknowledgedActors) return "more actors than " + std::to_string(kMaxAcknowledgedActors);
+  std::vector<uint32_t> actors;
+  actors.reserve(a.acks().size());
+  for (const msg::ActorAck& ack : a.acks()) actors.push_back(ack.actor_id());
+  std::sort(actors.begin(), actors.end());
+  if (std::adjacent_find(actors.begin(), actors.end()) != actors.end()) return "an actor acknowledged twice";
+  return "";
+}
+
 namespace {
 
 constexpr size_t kMaxConfigYamlBytes = 1 << 20;

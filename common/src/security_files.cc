@@ -25,12 +25,12 @@ TopicGrants GrantsOf(SecurityRole role) {
   using namespace topics;
   switch (role) {
     case SecurityRole::kReplay:
-      return {{kSampleBatches.name, kStatus.name}, {kExperience.name, kSampleRequests.name, kPriorityUpdates.name}};
+      return {{kSampleBatches.name, kExperienceAcks.name, kStatus.name}, {kExperience.name, kSampleRequests.name, kPriorityUpdates.name}};
     case SecurityRole::kLearner:
       return {{kWeights.name, kCurriculum.name, kSampleRequests.name, kPriorityUpdates.name, kStatus.name},
               {kSampleBatches.name, kEpisodeResults.name}};
     case SecurityRole::kActor:
-      return {{kExperience.name, kEpisodeResults.name, kStatus.name}, {kWeights.name, kCurriculum.name}};
+      return {{kExperience.name, kEpisodeResults.name, kStatus.name}, {kWeights.name, kCurriculum.name, kExperienceAcks.name}};
     case SecurityRole::kLauncher:
       return {{kRunInvitation.name, kJoinRequests.name, kJoinGrants.name},
               {kStatus.name, kRunInvitation.name, kJoinRequests.name, kJoinGrants.name}};

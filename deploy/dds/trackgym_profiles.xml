@@ -20,12 +20,18 @@
       </rtps>
     </participant>
 
-    <!-- Loss-free bounded stream (experience, episode results): RELIABLE +
-         KEEP_ALL with resource limits on both sides, so that a slow reader
-         pushes back on writers instead of losing samples or growing memory. -->
+    <!-- Writers are KEEP_LAST: a reader that stops acknowledging (a foreign
+         one that never takes, a stuck process) can never block one; the
+         oldest sample of a full history is replaced instead. What must not
+         be lost is kept below the depth by the application: experience by
+         the replay server's acknowledgements (common/experience_publisher.h),
+         batches by the learner's credits. Readers stay KEEP_ALL with resource
+         limits, so that memory stays bounded.
+
+         Stream (episode results): RELIABLE, a few per second; 200 kept. -->
     <data_writer profile_name="stream_writer">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>200</max_samples>
           <max_instances>1</max_instances>
@@ -43,20 +49,21 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
-    <!-- Experience from actors: the same, with few samples in flight per
-         actor and frequent heartbeats. While the replay server's rate
-         limiter holds inserts back, its reader history fills and refuses
-         samples; the writer re-sends what is unacknowledged, so a deep
-         writer history turns back-pressure into a retransmission storm
-         (measured: a third of a core per actor, as much in the server). -->
+    <!-- Experience from actors: 32 kept, 8 at most in flight (unacknowledged
+         by the replay server; ExperiencePublisher checks that the depth is
+         larger). The replay server's rate limiter holds actors back by
+         withholding acknowledgements, so its reader history never fills and
+         never refuses samples: the retransmission storms of back-pressure
+         through a full reader history (a third of a core per actor, as much
+         in the server, when this stream was KEEP_ALL) do not happen. -->
     <data_writer profile_name="experience_writer">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>16</max_samples>
+          <max_samples>32</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>16</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <max_samples_per_instance>32</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -119,15 +126,41 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- Request / reply (sample requests, batches, priority updates):
-         RELIABLE, VOLATILE, KEEP_ALL with bounded resources. -->
+    <!-- Request / reply (sample requests, priority updates): RELIABLE,
+         VOLATILE, KEEP_LAST 16. A few dozen per second, received at once
+         into the reader's KEEP_ALL history of 64 however slowly they are
+         taken. Shallow, because a reader that holds its history full asks
+         again at every heartbeat for every sample it lacks. -->
     <data_writer profile_name="request_reply_writer">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>64</max_samples>
+          <max_samples>16</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>4</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <!-- Sample batches (replay server to learner): the same; in flight are
+         at most replay.max_credits_per_learner (8) per learner. -->
+    <data_writer profile_name="batch_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>16</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
           <allocated_samples>4</allocated_samples>
         </resourceLimitsQos>
       </topic>

@@ -76,7 +76,8 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
       priorities_(participant, topics::kPriorityUpdates,
                   [](const msg::PriorityUpdate& u) { return ValidatePriorityUpdate(u); }),
       batches_(participant, topics::kSampleBatches),
-      status_(participant, topics::kStatus) {
+      status_(participant, topics::kStatus),
+      acknowledger_(participant) {
   if (!config_.log_dir.empty()) {
     log_ = std::make_unique<ExperienceLogWriter>(config_.log_dir, uint64_t(config_.log_segment_mb) << 20);
   }
@@ -130,6 +131,9 @@ void ReplayService::IngestLoop() {
     // checkpoint's LOG_FROM is in that checkpoint.
     std::optional<msg::Sequence> logged;
     if (log_) logged = sequence;
+    const uint32_t actor_id = sequence.actor_id();
+    const uint64_t episode_id = sequence.episode_id();
+    const uint32_t sequence_index = sequence.sequence_index();
     // Waits here while the rate limiter holds inserts back (back-pressure).
     bool inserted = false;
     while (!stop_.stopped()) {
@@ -137,6 +141,7 @@ void ReplayService::IngestLoop() {
       const Status s = table_->Insert(std::move(sequence), 100ms);
       if (s.ok()) {
         inserted = true;
+        (void)acknowledger_.Acknowledge(actor_id, episode_id, sequence_index);  // a failure: the next one says it
         break;
       }
       if (s.code() != StatusCode::kTimeout) return;  // closed

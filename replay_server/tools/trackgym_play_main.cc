@@ -12,7 +12,7 @@
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/logging_config.h"
-#include "trackgym/common/topic_writer.h"
+#include "trackgym/common/experience_publisher.h"
 #include "trackgym/common/transport_config.h"
 #include "trackgym/replay/experience_log.h"
 
@@ -36,7 +36,7 @@ class PlayApp : public Application {
  public:
   PlayApp(const PlayConfig& config, std::string log, double rate, int readers)
       : participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-play", SecurityRole::kActor)),
-        writer_(participant_, topics::kExperience),
+        writer_(participant_),
         log_(std::move(log)),
         rate_(rate),
         readers_(readers) {}
@@ -55,11 +55,15 @@ class PlayApp : public Application {
       if (rate_ > 0) {
         std::this_thread::sleep_until(start + std::chrono::duration<double>(static_cast<double>(sent) / rate_));
       }
-      if (stop_.stopped()) return false;
-      if (Status w = writer_.Write(sequence); !w.ok()) {
-        spdlog::error("{}", w.ToString());
-        failed = true;
-        return false;
+      while (true) {
+        if (stop_.stopped()) return false;
+        const Status w = writer_.Publish(sequence, 1000ms);
+        if (w.ok()) break;
+        if (w.code() != StatusCode::kTimeout) {
+          spdlog::error("{}", w.ToString());
+          failed = true;
+          return false;
+        }
       }
       ++sent;
       return true;
@@ -81,7 +85,7 @@ class PlayApp : public Application {
 
  private:
   std::shared_ptr<DdsParticipant> participant_;
-  TopicWriter<msg::Sequence> writer_;
+  ExperiencePublisher writer_;  // as fast as a replay server acknowledges, at most
   std::string log_;
   double rate_;
   int readers_;

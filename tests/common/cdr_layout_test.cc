@@ -27,14 +27,15 @@ template <> msg::PriorityUpdate FullMessage() { return MakePriorityUpdate(1, 2, 
 template <> msg::EpisodeResult FullMessage() { return MakeEpisodeResult(1, 2); }
 template <> msg::Curriculum FullMessage() { return MakeCurriculum(1, 2); }
 template <> msg::ProcessStatus FullMessage() { return MakeProcessStatus(1, 2); }
+template <> msg::ExperienceAcks FullMessage() { return MakeExperienceAcks(1, 2); }
 template <> msg::RunInvitation FullMessage() { return MakeRunInvitation(1, 2); }
 template <> msg::JoinRequest FullMessage() { return MakeJoinRequest(1, 2); }
 template <> msg::JoinGrant FullMessage() { return MakeJoinGrant(1, 2); }
 
 using MessageTypes = ::testing::Types<msg::Sequence, msg::Weights, msg::SampleRequest, msg::SampleBatch,
                                       msg::PriorityUpdate, msg::EpisodeResult, msg::Curriculum,
-                                      msg::ProcessStatus, msg::RunInvitation, msg::JoinRequest,
-                                      msg::JoinGrant>;
+                                      msg::ProcessStatus, msg::ExperienceAcks, msg::RunInvitation,
+                                      msg::JoinRequest, msg::JoinGrant>;
 TYPED_TEST_SUITE(CdrLayoutTest, MessageTypes);
 
 // Fails when a layout in cdr_layout.cc and its .idl drift apart: the walk

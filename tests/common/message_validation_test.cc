@@ -14,6 +14,7 @@
 namespace trackgym {
 namespace {
 
+using testing::MakeExperienceAcks;
 using testing::MakeEpisodeResult;
 using testing::MakeJoinGrant;
 using testing::MakeJoinRequest;
@@ -198,6 +199,22 @@ TEST(TelemetryValidation, EpisodeResults) {
   auto result = MakeEpisodeResult(1, 1);
   result.termination(42);
   EXPECT_EQ(ValidateEpisodeResult(result), "unknown termination");
+}
+
+TEST(ExperienceAcksValidation, EachActorAtMostOnceAndABoundedCount) {
+  EXPECT_EQ(ValidateExperienceAcks(MakeExperienceAcks(1, 3)), "");
+  auto acks = MakeExperienceAcks(1, 3);
+  acks.acks().push_back(acks.acks().front());
+  EXPECT_EQ(ValidateExperienceAcks(acks), "an actor acknowledged twice");
+  acks.acks().clear();
+  for (uint32_t actor = 0; actor <= kMaxAcknowledgedActors; ++actor) {
+    msg::ActorAck ack;
+    ack.actor_id(actor);
+    acks.acks().push_back(ack);
+  }
+  EXPECT_EQ(ValidateExperienceAcks(acks), "more actors than 1024");
+  acks.acks().pop_back();
+  EXPECT_EQ(ValidateExperienceAcks(acks), "");
 }
 
 TEST(LobbyValidation, InvitationsRequestsAndGrants) {

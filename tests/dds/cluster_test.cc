@@ -656,5 +656,98 @@ TEST_F(ClusterTest, ASecureRunTrainsWhileOutsidersReachNothingAndActorsCannotPub
   EXPECT_EQ(train->Wait(180s), 0) << out();
 }
 
+// A RELIABLE reader in the run's partition whose history is full and which
+// never takes: it acknowledges nothing more, and before flow control moved to
+// the application (experience acknowledgements, KEEP_LAST writers) it froze
+// every KEEP_ALL writer it matched (updates/s fell to 0).
+class StuckReader {
+ public:
+  template <typename Message>
+  static std::unique_ptr<StuckReader> On(std::shared_ptr<DdsParticipant> participant, const TopicSpec& spec) {
+    namespace dds = eprosima::fastdds::dds;
+    auto stuck = std::unique_ptr<StuckReader>(new StuckReader(participant));
+    dds::Topic* topic =
+        participant->GetTopic(spec.name, dds::TypeSupport(new typename MessageTraits<Message>::PubSubType()));
+    dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+    qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+    qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+    qos.resource_limits().max_samples = 1;
+    qos.resource_limits().max_instances = 1;
+    qos.resource_limits().max_samples_per_instance = 1;
+    qos.resource_limits().allocated_samples = 1;
+    qos.data_sharing().off();
+    stuck->reader_ = participant->subscriber()->create_datareader(topic, qos);
+    return stuck;
+  }
+  ~StuckReader() {
+    if (reader_ != nullptr) participant_->subscriber()->delete_datareader(reader_);
+  }
+  bool matched() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count > 0;
+  }
+
+ private:
+  explicit StuckReader(std::shared_ptr<DdsParticipant> participant) : participant_(std::move(participant)) {}
+  std::shared_ptr<DdsParticipant> participant_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+TEST_F(ClusterTest, ReadersThatNeverTakeCostTrainingABoundedDelayNotItsProgress) {
+  TempDir tmp;
+  const std::string run = tmp.path() + "/run";
+  auto train = Launch("train --config " + std::string(TRACKGYM_SOURCE_DIR) + "/tests/data/tiny_cluster.yaml" +
+                          " --set transport.domain_id=" + std::to_string(domains::kStuckReaders) +
+                          " --set training.evaluation.episodes=0 --set replay.table.max_steps=1000000"
+                          " --actors 1 --duration 10m --run-dir " + run,
+                      tmp.path() + "/train.out");
+  const auto out = [&] { return ReadTextFile(tmp.path() + "/train.out"); };
+  StatusWatcher watcher(domains::kStuckReaders, RunIdOf(run));
+  const auto counts = [&] {
+    return std::make_pair(watcher.RoleCounter("learner", "updates"), watcher.RoleCounter("replay", "inserts"));
+  };
+  ASSERT_TRUE(watcher.Await([&] { return counts().first >= 5; }, 180s)) << out();
+  // Progress over 20 s, unhindered...
+  (void)watcher.Await([] { return false; }, 20s);
+  const auto before = counts();
+  (void)watcher.Await([] { return false; }, 20s);
+  const double updates_alone = counts().first - before.first;
+  const double inserts_alone = counts().second - before.second;
+
+  // ...then with a stuck reader on every topic a cluster process writes loss-free.
+  TransportConfig foreign = LoadConfig<TrackGymConfig>(run + "/config.yaml").transport;
+  foreign.shared_memory = false;
+  auto participant = std::make_shared<DdsParticipant>(foreign, "stuck-readers");
+  std::vector<std::unique_ptr<StuckReader>> stuck;
+  stuck.push_back(StuckReader::On<msg::Sequence>(participant, topics::kExperience));
+  stuck.push_back(StuckReader::On<msg::SampleBatch>(participant, topics::kSampleBatches));
+  stuck.push_back(StuckReader::On<msg::SampleRequest>(participant, topics::kSampleRequests));
+  stuck.push_back(StuckReader::On<msg::PriorityUpdate>(participant, topics::kPriorityUpdates));
+  stuck.push_back(StuckReader::On<msg::EpisodeResult>(participant, topics::kEpisodeResults));
+  ASSERT_TRUE(PollUntil([&] {
+    return std::all_of(stuck.begin(), stuck.end(), [](const auto& r) { return r->matched(); });
+  }, 30s)) << "the stuck readers must match the cluster's writers for this test to mean anything";
+  // The bound: 10 s to settle, then at least a third of the unhindered progress.
+  (void)watcher.Await([] { return false; }, 10s);
+  const auto settled = counts();
+  (void)watcher.Await([] { return false; }, 20s);
+  const double updates_stuck = counts().first - settled.first;
+  const double inserts_stuck = counts().second - settled.second;
+  EXPECT_GT(updates_alone, 0) << out();
+  EXPECT_GE(updates_stuck, updates_alone / 3) << "updates in 20 s: " << updates_alone << " alone, " << updates_stuck
+                                             << " beside the stuck readers\n" << out();
+  EXPECT_GE(inserts_stuck, inserts_alone / 3) << "inserts in 20 s: " << inserts_alone << " alone, " << inserts_stuck
+                                             << " beside the stuck readers";
+  // The figures of docs/transport.md ("Readers that stop acknowledging").
+  std::printf("updates in 20 s: %.0f alone, %.0f beside the stuck readers; inserts: %.0f, %.0f\n", updates_alone,
+              updates_stuck, inserts_alone, inserts_stuck);
+  train->Signal(SIGINT);
+  EXPECT_EQ(train->Wait(180s), 0) << out();
+  // Only now: deleted while the cluster still sends them data, they make
+  // this process log "Data received when NO readers are listening".
+  stuck.clear();
+}
+
 }  // namespace
 }  // namespace trackgym::testing

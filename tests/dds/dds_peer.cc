@@ -21,6 +21,7 @@
 
 #include "message_kinds.h"
 #include "trackgym/common/application.h"
+#include "trackgym/common/experience_publisher.h"
 #include "trackgym/common/logging_config.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
@@ -59,6 +60,39 @@ void Touch(const std::string& path) {
   if (!path.empty()) std::ofstream(path) << "ready\n";
 }
 
+// Sequences go the actors' way (ExperiencePublisher: flow-controlled by the
+// acknowledgements of a replay server, or of a test that acknowledges);
+// other kinds through a plain TopicWriter.
+template <typename Message>
+class PeerWriter {
+ public:
+  explicit PeerWriter(std::shared_ptr<DdsParticipant> participant) : writer_(participant, Kind<Message>::topic) {}
+  Status WaitForReader(std::chrono::milliseconds timeout) { return writer_.WaitForReaders(1, timeout); }
+  Status Write(const Message& m, std::chrono::milliseconds timeout) { return writer_.Write(m, timeout); }
+  Status WaitForAcknowledgments(std::chrono::milliseconds timeout) { return writer_.WaitForAcknowledgments(timeout); }
+
+ private:
+  TopicWriter<Message> writer_;
+};
+
+template <>
+class PeerWriter<msg::Sequence> {
+ public:
+  explicit PeerWriter(std::shared_ptr<DdsParticipant> participant) : publisher_(participant) {}
+  Status WaitForReader(std::chrono::milliseconds timeout) {
+    if (Status s = publisher_.WaitForReaders(1, timeout); !s.ok()) return s;
+    // A replay server's acknowledgements match moments after its reader; a
+    // bare reader never acknowledges.
+    (void)publisher_.WaitForAcknowledgingReader(std::min<std::chrono::milliseconds>(timeout, 3s));
+    return Status::Ok();
+  }
+  Status Write(const msg::Sequence& m, std::chrono::milliseconds timeout) { return publisher_.Publish(m, timeout); }
+  Status WaitForAcknowledgments(std::chrono::milliseconds timeout) { return publisher_.WaitForAcknowledgments(timeout); }
+
+ private:
+  ExperiencePublisher publisher_;
+};
+
 class PeerApp : public Application {
  public:
   explicit PeerApp(const Flags& flags) : flags_(flags) {
@@ -88,13 +122,13 @@ class PeerApp : public Application {
  private:
   template <typename Message>
   int Publish() {
-    TopicWriter<Message> writer(participant_, Kind<Message>::topic);
-    if (flags_.wait_reader && !writer.WaitForReaders(1, Timeout()).ok()) {
+    PeerWriter<Message> writer(participant_);
+    if (flags_.wait_reader && !writer.WaitForReader(Timeout()).ok()) {
       spdlog::error("no reader matched");
       return 2;
     }
     for (uint64_t i = 0; i < flags_.options.count && !stop_.stopped(); ++i) {
-      if (Status s = writer.Write(Kind<Message>::Make(flags_.options, i)); !s.ok()) {
+      if (Status s = writer.Write(Kind<Message>::Make(flags_.options, i), Timeout()); !s.ok()) {
         spdlog::error("write {} failed: {}", i, s.ToString());
         return 3;
       }

@@ -12,6 +12,7 @@
 #include "log_guard.h"
 #include "message_kinds.h"
 #include "test_domains.h"
+#include "trackgym/common/experience_acknowledger.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 
@@ -84,9 +85,9 @@ INSTANTIATE_TEST_SUITE_P(AllKinds, MessageTypesTest,
                          ::testing::Values(
                              KindCase{"sequence", 20, domains::kMessageTypesBase + 0},
                              KindCase{"weights", 1, domains::kMessageTypesBase + 1},
-                             KindCase{"sample_request", 20, domains::kMessageTypesBase + 2},
+                             KindCase{"sample_request", 16, domains::kMessageTypesBase + 2},
                              KindCase{"sample_batch", 5, domains::kMessageTypesBase + 3},
-                             KindCase{"priority_update", 20, domains::kMessageTypesBase + 4},
+                             KindCase{"priority_update", 16, domains::kMessageTypesBase + 4},
                              KindCase{"episode_result", 20, domains::kMessageTypesBase + 5},
                              KindCase{"status", 1, domains::kMessageTypesBase + 6},
                              KindCase{"curriculum", 1, domains::kMessageTypesBase + 7}),
@@ -119,7 +120,9 @@ TEST_F(TransportTest, LateJoinerReceivesLargeWeightsComplete) {
   EXPECT_EQ(peer.Wait(30s), 0) << "publisher did not stop cleanly on SIGTERM";
 }
 
-// --- 10,000 experience messages of ~60 KB, two writers, one reader ---
+// --- 10,000 experience messages of ~60 KB, two writers, one reader that
+// acknowledges as the replay server does (the writers' KEEP_LAST histories
+// would otherwise replace what a slower reader has not received) ---
 
 TEST_F(TransportTest, TenThousandExperienceMessagesNoneLostMemoryBounded) {
   constexpr int kPerWriter = 5000;
@@ -128,6 +131,7 @@ TEST_F(TransportTest, TenThousandExperienceMessagesNoneLostMemoryBounded) {
   auto participant = Participant(domains::kExperienceStream);
   TopicReader<msg::Sequence> reader(participant, topics::kExperience,
                                     [](const msg::Sequence& s) { return ValidateSequence(s); });
+  ExperienceAcknowledger acknowledger(participant);
   const size_t baseline = ResidentBytes();
 
   std::vector<std::unique_ptr<ChildProcess>> writers;
@@ -149,6 +153,7 @@ TEST_F(TransportTest, TenThousandExperienceMessagesNoneLostMemoryBounded) {
   for (int i = 0; i < 2 * kPerWriter; ++i) {
     msg::Sequence s;
     ASSERT_TRUE(reader.Take(60s, &s).ok()) << "only " << i << " messages arrived";
+    ASSERT_TRUE(acknowledger.Acknowledge(s.actor_id(), s.episode_id(), s.sequence_index()).ok());
     const uint64_t index = s.episode_id() * 10 + s.sequence_index();
     ASSERT_EQ(index, next_index[s.actor_id()]++) << "lost or reordered from writer " << s.actor_id();
     if (i % 97 == 0) {  // spot-check content; sizes and order are checked for all

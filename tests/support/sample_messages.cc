@@ -192,6 +192,21 @@ msg::Curriculum MakeCurriculum(uint64_t seed, uint64_t index) {
   return c;
 }
 
+msg::ExperienceAcks MakeExperienceAcks(uint64_t seed, uint64_t index) {
+  SplitMix64 rng(seed, index);
+  msg::ExperienceAcks a;
+  a.schema_version(msg::WIRE_SCHEMA_VERSION);
+  a.server_incarnation(rng.Next() | 1);
+  for (uint32_t actor = 0; actor < 1 + index % 4; ++actor) {
+    msg::ActorAck ack;
+    ack.actor_id(actor);
+    ack.episode_id(rng.Next());
+    ack.sequence_index(static_cast<uint32_t>(rng.Next() % 100));
+    a.acks().push_back(ack);
+  }
+  return a;
+}
+
 msg::RunInvitation MakeRunInvitation(uint64_t seed, uint64_t index) {
   SplitMix64 rng(seed, index);
   msg::RunInvitation i;

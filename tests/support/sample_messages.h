@@ -36,6 +36,7 @@ msg::PriorityUpdate MakePriorityUpdate(uint64_t seed, uint64_t index, uint32_t c
 msg::EpisodeResult MakeEpisodeResult(uint64_t seed, uint64_t index);
 msg::ProcessStatus MakeProcessStatus(uint64_t seed, uint64_t index);
 msg::Curriculum MakeCurriculum(uint64_t seed, uint64_t index);
+msg::ExperienceAcks MakeExperienceAcks(uint64_t seed, uint64_t index);
 msg::RunInvitation MakeRunInvitation(uint64_t seed, uint64_t index);
 msg::JoinRequest MakeJoinRequest(uint64_t seed, uint64_t index);
 msg::JoinGrant MakeJoinGrant(uint64_t seed, uint64_t index);

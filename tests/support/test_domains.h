@@ -30,4 +30,8 @@ inline constexpr int kFromLog = 183;
 inline constexpr int kNetnsJoin = 184;
 inline constexpr int kDeadServer = 185;
 inline constexpr int kSecure = 186;
+inline constexpr int kStuckReaders = 187;
+inline constexpr int kFlowWindow = 188;
+inline constexpr int kFlowNewServer = 189;
+inline constexpr int kFlowNoServer = 190;
 }  // namespace trackgym::testing::domains

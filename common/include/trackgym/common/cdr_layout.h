@@ -54,6 +54,7 @@ template <> const CdrStruct& CdrLayoutOf<msg::PriorityUpdate>();
 template <> const CdrStruct& CdrLayoutOf<msg::EpisodeResult>();
 template <> const CdrStruct& CdrLayoutOf<msg::Curriculum>();
 template <> const CdrStruct& CdrLayoutOf<msg::ProcessStatus>();
+template <> const CdrStruct& CdrLayoutOf<msg::ExperienceAcks>();
 template <> const CdrStruct& CdrLayoutOf<msg::RunInvitation>();
 template <> const CdrStruct& CdrLayoutOf<msg::JoinRequest>();
 template <> const CdrStruct& CdrLayoutOf<msg::JoinGrant>();

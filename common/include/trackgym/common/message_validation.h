@@ -61,6 +61,9 @@ std::string ValidatePriorityUpdate(const msg::PriorityUpdate& update,
 std::string ValidateEpisodeResult(const msg::EpisodeResult& result);
 std::string ValidateProcessStatus(const msg::ProcessStatus& status);
 std::string ValidateCurriculum(const msg::Curriculum& curriculum);
+// At most kMaxAcknowledgedActors actors, each once.
+inline constexpr size_t kMaxAcknowledgedActors = 1024;
+std::string ValidateExperienceAcks(const msg::ExperienceAcks& acks);
 // The lobby of a served run (idl/Lobby.idl): a run id of the allowed
 // characters, a config of at most 1 MB, at most 256 actors asked or granted.
 std::string ValidateRunInvitation(const msg::RunInvitation& invitation);

@@ -69,11 +69,16 @@ class TopicReader {
                                "' missing in " + participant_->profiles_file());
     }
     qos.data_sharing().off();
-    reader_ = participant_->subscriber()->create_datareader(
-        topic, qos, &listener_, eprosima::fastdds::dds::StatusMask::data_available());
+    // The listener only once reader_ is set: a writer in this process can
+    // deliver (TRANSIENT_LOCAL data, intraprocess) on its own thread before
+    // create_datareader returns. What arrived before is drained here.
+    reader_ = participant_->subscriber()->create_datareader(topic, qos, nullptr,
+                                                            eprosima::fastdds::dds::StatusMask::none());
     if (reader_ == nullptr) {
       throw std::runtime_error(std::string("cannot create DDS reader for ") + spec.name);
     }
+    reader_->set_listener(&listener_, eprosima::fastdds::dds::StatusMask::data_available());
+    Drain();
   }
 
   ~TopicReader() {

@@ -3,8 +3,10 @@
 //
 // QoS comes from the topic's XML writer profile; data-sharing is forced off
 // (in Fast DDS 2.9 it can spin forever at exit and lose samples silently).
-// Write() blocks while reliable readers have no room (back-pressure), retries
-// the early TIMEOUTs Fast DDS returns under load, and gives up with kTimeout
+// TrackGym's profiles are all KEEP_LAST (topics.h): Write() then replaces the
+// oldest sample of a full history and never waits for readers. Under a
+// KEEP_ALL profile it blocks while reliable readers have no room, retries the
+// early TIMEOUTs Fast DDS returns under load, and gives up with kTimeout
 // after the configured write timeout. Any thread may call Write().
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -69,6 +71,13 @@ class TopicWriter {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+  }
+
+  // The history depth of a KEEP_LAST writer (samples kept for late
+  // acknowledgements); 0 for KEEP_ALL.
+  int keep_last_depth() const {
+    const eprosima::fastdds::dds::DataWriterQos qos = writer_->get_qos();
+    return qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS ? qos.history().depth : 0;
   }
 
   size_t matched_readers() const {

@@ -26,6 +26,10 @@ struct MessageTraits<msg::Sequence> {
   using PubSubType = GuardedPubSubType<msg::Sequence, msg::SequencePubSubType>;
 };
 template <>
+struct MessageTraits<msg::ExperienceAcks> {
+  using PubSubType = GuardedPubSubType<msg::ExperienceAcks, msg::ExperienceAcksPubSubType>;
+};
+template <>
 struct MessageTraits<msg::Weights> {
   using PubSubType = GuardedPubSubType<msg::Weights, msg::WeightsPubSubType>;
 };
@@ -67,8 +71,15 @@ struct MessageTraits<msg::JoinGrant> {
 };
 
 namespace topics {
-// Loss-free bounded streams: RELIABLE, KEEP_ALL, bounded resources → back-pressure.
+// Every writer is KEEP_LAST, so that no reader (a foreign one that never
+// takes, a stuck process) can block it; what must not be lost is bounded by
+// the application to fewer samples in flight than the writer keeps.
+//
+// Streams: RELIABLE. Experience in flight is bounded by the replay server's
+// acknowledgements (ExperiencePublisher), episode results by their rate.
 inline constexpr TopicSpec kExperience{"trackgym/experience", "experience_writer", "stream_reader"};
+inline constexpr TopicSpec kExperienceAcks{"trackgym/experience_acks", "latest_value_writer",
+                                           "latest_value_reader"};
 inline constexpr TopicSpec kEpisodeResults{"trackgym/episode_results", "stream_writer",
                                            "stream_reader"};
 // Latest value for late joiners: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1.
@@ -76,11 +87,11 @@ inline constexpr TopicSpec kWeights{"trackgym/weights", "latest_value_writer",
                                     "latest_value_reader"};
 inline constexpr TopicSpec kCurriculum{"trackgym/curriculum", "latest_value_writer",
                                        "latest_value_reader"};
-// Request / reply between learner and replay server: RELIABLE, VOLATILE, KEEP_ALL.
+// Request / reply between learner and replay server: RELIABLE, VOLATILE,
+// KEEP_LAST 16; batches in flight are bounded by the learner's credits.
 inline constexpr TopicSpec kSampleRequests{"trackgym/sample_requests", "request_reply_writer",
                                            "request_reply_reader"};
-inline constexpr TopicSpec kSampleBatches{"trackgym/sample_batches", "request_reply_writer",
-                                          "request_reply_reader"};
+inline constexpr TopicSpec kSampleBatches{"trackgym/sample_batches", "batch_writer", "request_reply_reader"};
 inline constexpr TopicSpec kPriorityUpdates{"trackgym/priority_updates", "request_reply_writer",
                                             "request_reply_reader"};
 // Heartbeats: the newest status of each process, late joiners included.

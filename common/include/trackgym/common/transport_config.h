@@ -16,7 +16,6 @@ struct SecurityConfig {
   void Serialize(Archive* a) {
     a->Visit("dir", &dir);
   }
-  void Validate() const {}
 };
 
 struct TransportConfig {

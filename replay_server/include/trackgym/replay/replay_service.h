@@ -1,8 +1,9 @@
 #pragma once
 // ReplayService: the replay table served over DDS.
 //  - experience sequences from any number of actors are validated (bad ones
-//    counted by reason and dropped) and inserted; while the rate limiter
-//    holds inserts back, the DDS history fills and pushes back on actors;
+//    counted by reason and dropped) and inserted; each insert is
+//    acknowledged to its actor (ExperienceAcknowledger), and while the rate
+//    limiter holds inserts back, acknowledgements pause and hold actors back;
 //  - sample requests give a learner credits; batches are sampled and sent
 //    ahead while credits last (prefetch);
 //  - priority updates are applied (keys evicted meanwhile are counted);
@@ -28,6 +29,7 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/dds_participant.h"
+#include "trackgym/common/experience_acknowledger.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
@@ -67,6 +69,7 @@ class ReplayService {
   TopicReader<msg::PriorityUpdate> priorities_;
   TopicWriter<msg::SampleBatch> batches_;
   TopicWriter<msg::ProcessStatus> status_;
+  ExperienceAcknowledger acknowledger_;  // used by the ingest thread only
   std::mutex log_mu_;  // guards log_: appended by the ingest thread, a new segment at every checkpoint
   std::unique_ptr<ExperienceLogWriter> log_;
   std::unique_ptr<LogFeeder> feeder_;
