@@ -70,6 +70,11 @@ class ActorApp : public Application {
       spdlog::warn("{}: no weights within {} s; acting with its initial network", instance_,
                    config_.actor.wait_for_weights_s);
     }
+    if (!WaitForReplayServer()) {
+      if (stop_.stopped()) return 0;
+      spdlog::warn("{}: no replay server acknowledges experience within {} s; publishing without flow control",
+                   instance_, config_.actor.wait_for_weights_s);
+    }
     const auto acting_start = Clock::now();
     while (!stop_.stopped() && (max_episodes_ == 0 || episodes_ < max_episodes_)) {
       if (!RunEpisode()) break;
@@ -94,6 +99,18 @@ class ActorApp : public Application {
                                              std::chrono::duration<double>(config_.actor.wait_for_weights_s));
     while (!stop_.stopped() && Clock::now() < deadline) {
       if (ApplyNewestWeights(100ms)) return true;
+    }
+    return false;
+  }
+
+  // Experience written before the replay server's acknowledgements are heard
+  // is not flow-controlled (a fast simulator wrote a hundred sequences in
+  // the half second between the first weights and that match).
+  bool WaitForReplayServer() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(config_.actor.wait_for_weights_s));
+    while (!stop_.stopped() && Clock::now() < deadline) {
+      if (experience_.WaitForAcknowledgingReader(100ms).ok()) return true;
     }
     return false;
   }
