@@ -19,8 +19,7 @@
 // order), so a sequence lost to a reader that matched late holds no room
 // for long.
 //
-// One thread calls Publish() and WaitForAcknowledgments(); the accessors may
-// be called from any thread.
+// One thread calls every method.
 
 #include <chrono>
 #include <cstdint>
@@ -56,8 +55,6 @@ class ExperiencePublisher {
   Status WaitForAcknowledgments(std::chrono::milliseconds timeout);
 
   size_t in_flight() const { return in_flight_.size(); }
-  size_t max_in_flight() const { return max_in_flight_; }
-  size_t matched_readers() const { return writer_.matched_readers(); }
   Status WaitForReaders(size_t count, std::chrono::milliseconds timeout) const {
     return writer_.WaitForReaders(count, timeout);
   }
