@@ -1,6 +1,6 @@
 // dds_peer: the other process of the multi-process transport tests.
 //
-//   dds_peer publish --kind K --domain D --seed S --count N [--linger] [--ready-file F]
+//   dds_peer publish --kind K --domain D --seed S --count N [--linger] [--ready-file F] [--period-ms P]
 //   dds_peer receive --kind K --domain D --seed S --count N
 //   dds_peer publish-malformed --domain D --seed S
 //
@@ -41,6 +41,7 @@ struct Flags {
   std::string ready_file;
   std::string shm_report;
   double timeout_s = 60;
+  double period_ms = 0;  // between writes; 0: as fast as the writer takes them
 };
 
 void WriteShmReport(const std::string& path) {
@@ -132,6 +133,7 @@ class PeerApp : public Application {
         spdlog::error("write {} failed: {}", i, s.ToString());
         return 3;
       }
+      if (flags_.period_ms > 0) stop_.WaitFor(std::chrono::microseconds(static_cast<int64_t>(flags_.period_ms * 1000)));
     }
     if (flags_.wait_reader) (void)writer.WaitForAcknowledgments(Timeout());
     Touch(flags_.ready_file);
@@ -219,6 +221,7 @@ int main(int argc, char** argv) {
   cli.add_option("--ready-file", flags.ready_file);
   cli.add_option("--shm-report", flags.shm_report);
   cli.add_option("--timeout", flags.timeout_s);
+  cli.add_option("--period-ms", flags.period_ms);
   CLI11_PARSE(cli, argc, argv);
 
   trackgym::InitLogging({}, "dds_peer");

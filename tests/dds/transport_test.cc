@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 
 #include "child_process.h"
 #include "log_guard.h"
@@ -118,6 +119,34 @@ TEST_F(TransportTest, LateJoinerReceivesLargeWeightsComplete) {
 
   peer.Signal(SIGTERM);
   EXPECT_EQ(peer.Wait(30s), 0) << "publisher did not stop cleanly on SIGTERM";
+}
+
+// --- a reader created where another process already publishes: a
+// restarted replay server's situation (its participant discovers the
+// cluster while it restores, then creates its readers into live traffic) ---
+
+TEST_F(TransportTest, ReadersCreatedIntoLiveTrafficFromAnotherProcessReceiveAndDoNotCrash) {
+  // Latest-value status samples: each new reader is sent the writer's last
+  // sample as soon as it matches, besides the stream of new ones.
+  ChildProcess peer(PeerArgs("publish", domains::kReaderIntoTraffic,
+                             {"--kind", "status", "--seed", "5", "--count", "100000000", "--no-wait-reader",
+                              "--period-ms", "0.5"}));
+  // The peer's writer leaves our readers as it shuts down while its last
+  // samples are still arriving; Fast DDS warns about those.
+  ExpectLogContaining("Data received when NO readers are listening");
+  auto participant = Participant(domains::kReaderIntoTraffic);
+  std::this_thread::sleep_for(2s);  // the peer's writer discovered before the first reader exists
+  // Kept alive: a deleted reader's late samples only make Fast DDS warn.
+  std::vector<std::unique_ptr<TopicReader<msg::ProcessStatus>>> readers;
+  for (int round = 0; round < 40; ++round) {
+    readers.push_back(std::make_unique<TopicReader<msg::ProcessStatus>>(participant, topics::kStatus,
+                                                                        &Kind<msg::ProcessStatus>::Validate));
+    msg::ProcessStatus received;
+    ASSERT_TRUE(readers.back()->Take(20s, &received).ok()) << "reader " << round;
+    EXPECT_EQ(readers.back()->counters().rejected, 0u);
+  }
+  peer.Signal(SIGTERM);
+  EXPECT_EQ(peer.Wait(30s), 0);
 }
 
 // --- 10,000 experience messages of ~60 KB, two writers, one reader that

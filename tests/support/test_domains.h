@@ -34,4 +34,5 @@ inline constexpr int kStuckReaders = 187;
 inline constexpr int kFlowWindow = 188;
 inline constexpr int kFlowNewServer = 189;
 inline constexpr int kFlowNoServer = 190;
+inline constexpr int kReaderIntoTraffic = 191;
 }  // namespace trackgym::testing::domains
