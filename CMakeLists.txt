@@ -43,6 +43,7 @@ set(TRACKGYM_SOURCE_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
 
 add_subdirectory(idl)
 add_subdirectory(common)
+add_subdirectory(sim)
 add_subdirectory(actor)
 add_subdirectory(learner)
 add_subdirectory(replay_server)

@@ -1,37 +1,48 @@
-# Shared code: status, config, logging, DDS transport, process skeleton.
-add_library(trackgym_common STATIC
-  src/application.cc
-  src/cdr_layout.cc
-  src/checkpoint_directory.cc
-  src/checksum.cc
-  src/config_error.cc
-  src/config_loader.cc
-  src/dds_participant.cc
-  src/experience_acknowledger.cc
-  src/experience_publisher.cc
-  src/durable_file.cc
-  src/frame_codec.cc
-  src/guarded_pub_sub_type.cc
-  src/host_port.cc
-  src/logging_config.cc
-  src/memory_reuse.cc
-  src/message_validation.cc
-  src/process_status.cc
-  src/record_file.cc
-  src/run_directory_lock.cc
-  src/security_files.cc
-  src/status.cc
-  src/transport_config.cc
-  src/wire_enums.cc
-  src/yaml_archive.cc)
-target_include_directories(trackgym_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(trackgym_common PRIVATE
+# common/: two libraries.
+# trackgym_core: status, config (YAML <-> structs), logging, checksums, durable
+# and record files, checkpoint directories, the process skeleton. No DDS.
+add_library(trackgym_core STATIC
+  core/src/application.cc
+  core/src/checkpoint_directory.cc
+  core/src/checksum.cc
+  core/src/config_error.cc
+  core/src/config_loader.cc
+  core/src/durable_file.cc
+  core/src/host_port.cc
+  core/src/logging_config.cc
+  core/src/memory_reuse.cc
+  core/src/record_file.cc
+  core/src/run_directory_lock.cc
+  core/src/status.cc
+  core/src/transport_config.cc
+  core/src/wire_enums.cc
+  core/src/yaml_archive.cc)
+target_include_directories(trackgym_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(trackgym_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads PRIVATE ZLIB::ZLIB)
+set_target_properties(trackgym_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+trackgym_strict_warnings(trackgym_core)
+
+# trackgym_transport: the DDS participant, typed writers and readers, topics,
+# wire validation and layouts, the frame codec, the experience stream's flow
+# control, DDS Security files, Fast DDS's log.
+add_library(trackgym_transport STATIC
+  transport/src/cdr_layout.cc
+  transport/src/dds_participant.cc
+  transport/src/experience_acknowledger.cc
+  transport/src/experience_publisher.cc
+  transport/src/fast_dds_log.cc
+  transport/src/frame_codec.cc
+  transport/src/guarded_pub_sub_type.cc
+  transport/src/message_validation.cc
+  transport/src/process_status.cc
+  transport/src/security_files.cc)
+target_include_directories(trackgym_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/transport/include)
+target_compile_definitions(trackgym_transport PRIVATE
   TRACKGYM_SOURCE_DEPLOY_DIR="${TRACKGYM_SOURCE_DEPLOY_DIR}")
-target_link_libraries(trackgym_common PUBLIC
-  trackgym_idl fastrtps fastcdr yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads
-  PRIVATE ZLIB::ZLIB zstd::libzstd_shared)
-set_target_properties(trackgym_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
-trackgym_strict_warnings(trackgym_common)
+target_link_libraries(trackgym_transport PUBLIC trackgym_core trackgym_idl fastrtps fastcdr
+  PRIVATE zstd::libzstd_shared)
+set_target_properties(trackgym_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)
+trackgym_strict_warnings(trackgym_transport)
 
 install(FILES ${TRACKGYM_SOURCE_DEPLOY_DIR}/dds/trackgym_profiles.xml
         DESTINATION share/trackgym)

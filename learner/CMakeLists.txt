@@ -5,7 +5,7 @@
 # The configs alone, without LibTorch, for any component that reads them.
 add_library(trackgym_learner_config STATIC src/learner_config.cc src/training_config.cc)
 target_include_directories(trackgym_learner_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_learner_config PUBLIC trackgym_common)
+target_link_libraries(trackgym_learner_config PUBLIC trackgym_core)
 trackgym_strict_warnings(trackgym_learner_config)
 
 add_library(trackgym_learning STATIC
@@ -21,7 +21,7 @@ add_library(trackgym_learning STATIC
   src/weights_blob.cc
   src/weights_message.cc)
 target_include_directories(trackgym_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config ${TORCH_LIBRARIES})
+target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_transport ${TORCH_LIBRARIES})
 trackgym_strict_warnings(trackgym_learning)
 
 add_executable(trackgym-learner tools/trackgym_learner_main.cc)

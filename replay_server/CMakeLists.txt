@@ -10,7 +10,7 @@ add_library(trackgym_replay STATIC
   src/table.cc
   src/uniform_sampler.cc)
 target_include_directories(trackgym_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_replay PUBLIC trackgym_common)
+target_link_libraries(trackgym_replay PUBLIC trackgym_transport)
 trackgym_strict_warnings(trackgym_replay)
 
 add_executable(trackgym-replay tools/trackgym_replay_main.cc)

@@ -1,13 +1,18 @@
 include(GoogleTest)
 
-# Test support shared by every test binary.
-add_library(trackgym_test_support STATIC
+# Test support without DDS: the fixture that fails on any warning, child
+# processes, temporary directories, text files.
+add_library(trackgym_test_fixture STATIC
   support/child_process.cc
   support/log_guard.cc
-  support/sample_messages.cc
   support/text_file.cc)
-target_include_directories(trackgym_test_support PUBLIC support)
-target_link_libraries(trackgym_test_support PUBLIC trackgym_common GTest::gtest)
+target_include_directories(trackgym_test_fixture PUBLIC support)
+target_link_libraries(trackgym_test_fixture PUBLIC trackgym_core GTest::gtest)
+trackgym_strict_warnings(trackgym_test_fixture)
+
+# ... and with the message generators every DDS, replay and learner test uses.
+add_library(trackgym_test_support STATIC support/sample_messages.cc)
+target_link_libraries(trackgym_test_support PUBLIC trackgym_test_fixture trackgym_transport)
 trackgym_strict_warnings(trackgym_test_support)
 
 # Unit tests of common/ (no DDS traffic).
@@ -48,9 +53,13 @@ add_executable(sim_tests
   sim/flight_test.cc
   sim/reward_test.cc
   sim/scene_test.cc)
-target_link_libraries(sim_tests PRIVATE trackgym_test_support trackgym_sim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE trackgym_test_fixture trackgym_sim GTest::gtest_main)
 trackgym_strict_warnings(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The simulator is usable without DDS: its test binary (the library, its
+# fixture, gtest) must not need Fast DDS or the IDL types to load.
+add_test(NAME sim.LinksWithoutDds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/needs_none_of.sh $<TARGET_FILE:sim_tests> libfastrtps libfastcdr)
 
 # Learning-core tests (real LibTorch).
 add_executable(learner_tests

@@ -1,6 +1,5 @@
 #include "log_guard.h"
 
-#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -25,11 +24,10 @@ void TrackGymTest::SetUp() {
       "test", spdlog::sinks_init_list{console, std::static_pointer_cast<spdlog::sinks::sink>(sink_)});
   logger->set_level(spdlog::level::info);
   spdlog::set_default_logger(logger);
-  RouteFastDdsLogToSpdlog();
 }
 
 void TrackGymTest::TearDown() {
-  eprosima::fastdds::dds::Log::Flush();
+  FlushLogs();
   for (const auto& message : sink_->TakeMessages()) {
     bool expected = false;
     for (const auto& text : expected_) expected = expected || message.find(text) != std::string::npos;

@@ -20,12 +20,17 @@ struct LoggingConfig {
 };
 
 // Sets up the default spdlog logger: stderr plus the optional file, named
-// after the process (`name`), and routes Fast DDS's own log there. Call once
-// from main.
+// after the process (`name`). Call once from main. Libraries that log
+// through their own machinery (Fast DDS: RouteFastDdsLogToSpdlog, called by
+// every DdsParticipant) route it to this logger themselves.
 void InitLogging(const LoggingConfig& config, const std::string& name);
 
-// Sends Fast DDS log entries (warnings and errors) to the default spdlog
-// logger instead of stdout. Idempotent.
-void RouteFastDdsLogToSpdlog();
+// Registers a flush of a log source that delivers to spdlog asynchronously.
+// Thread-safe; a flush stays registered for the life of the process.
+void AddLogFlush(void (*flush)());
+
+// Delivers what every registered source still holds, then flushes the
+// default logger. Any thread.
+void FlushLogs();
 
 }  // namespace trackgym

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "trackgym/common/fast_dds_log.h"
 #include "trackgym/common/host_port.h"
 
 namespace trackgym {
@@ -89,6 +90,7 @@ std::string ResolveProfilesFile(const std::string& configured) {
 
 DdsParticipant::DdsParticipant(const TransportConfig& config, const std::string& name, SecurityRole role)
     : config_(config), profiles_file_(ResolveProfilesFile(config.profiles_file)) {
+  RouteFastDdsLogToSpdlog();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (!std::filesystem::is_regular_file(profiles_file_)) {
     throw std::runtime_error("DDS profiles file not found: " + profiles_file_);

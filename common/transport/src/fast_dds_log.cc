@@ -1,23 +1,14 @@
-#include "trackgym/common/logging_config.h"
+#include "trackgym/common/fast_dds_log.h"
 
 #include <fastdds/dds/log/Log.hpp>
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <mutex>
-#include <vector>
+#include <string>
 
-#include "trackgym/common/config_error.h"
+#include "trackgym/common/logging_config.h"
 
 namespace trackgym {
-
-void LoggingConfig::Validate() const {
-  const auto parsed = spdlog::level::from_str(level);
-  // from_str maps anything unknown to "off": only accept "off" when written so.
-  ConfigCheck(parsed != spdlog::level::off || level == "off", "level", level,
-              "must be one of trace, debug, info, warn, error, critical, off");
-}
 
 namespace {
 
@@ -63,21 +54,8 @@ void RouteFastDdsLogToSpdlog() {
     Log::ClearConsumers();
     Log::RegisterConsumer(std::make_unique<SpdlogConsumer>());
     Log::SetVerbosity(Log::Warning);
+    AddLogFlush([] { eprosima::fastdds::dds::Log::Flush(); });
   });
-}
-
-void InitLogging(const LoggingConfig& config, const std::string& name) {
-  std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
-  if (!config.file.empty()) {
-    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(config.file));
-  }
-  auto logger = std::make_shared<spdlog::logger>(name, sinks.begin(), sinks.end());
-  logger->set_level(spdlog::level::from_str(config.level));
-  logger->set_pattern("%Y-%m-%d %H:%M:%S.%e %n[%P] %^%l%$ %v");
-  logger->flush_on(spdlog::level::warn);
-  spdlog::set_default_logger(logger);
-  RouteFastDdsLogToSpdlog();
 }
 
 }  // namespace trackgym

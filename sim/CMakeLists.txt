@@ -1,0 +1,34 @@
+# sim/: the simulator (ODE physics, flight controller, OSMesa RGB-D camera,
+# target, scenes, rewards) — usable on its own, without DDS or learning
+# (tests/sim checks that nothing of Fast DDS is linked).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+# OSMesa only: linking -lGL as well gives black frames, silently.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_library(trackgym_sim STATIC
+  src/camera.cc
+  src/drone_env.cc
+  src/env_config.cc
+  src/flight_controller.cc
+  src/physics_world.cc
+  src/reward.cc
+  src/scene.cc
+  src/scripted_pursuit.cc
+  src/target_drone.cc)
+target_include_directories(trackgym_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(trackgym_sim PUBLIC trackgym_core Eigen3::Eigen PkgConfig::ODE PkgConfig::OSMESA)
+trackgym_strict_warnings(trackgym_sim)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(trackgym_sim_video STATIC src/episode_recorder.cc)
+target_include_directories(trackgym_sim_video PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(trackgym_sim_video PUBLIC trackgym_sim ${OpenCV_LIBS} fmt::fmt)
+trackgym_strict_warnings(trackgym_sim_video)
+
+# The tool reads a whole run config (presets hold every section).
+add_executable(trackgym-sim tools/trackgym_sim_main.cc)
+target_link_libraries(trackgym-sim PRIVATE trackgym_sim_video trackgym_config CLI11::CLI11)
+trackgym_strict_warnings(trackgym-sim)
+install(TARGETS trackgym-sim RUNTIME DESTINATION bin)
