@@ -3,6 +3,7 @@
 # and record files, checkpoint directories, the process skeleton. No DDS.
 add_library(trackgym_core STATIC
   core/src/application.cc
+  core/src/check.cc
   core/src/checkpoint_directory.cc
   core/src/checksum.cc
   core/src/config_error.cc

@@ -14,6 +14,6 @@ trackgym_fuzz_target(fuzz_experience_log trackgym_replay)
 trackgym_fuzz_target(fuzz_replay_checkpoint trackgym_replay)
 
 add_executable(fuzz_seed_corpus fuzz_seed_corpus.cc)
-target_link_libraries(fuzz_seed_corpus PRIVATE trackgym_test_support trackgym_config)
+target_link_libraries(fuzz_seed_corpus PRIVATE trackgym_test_support trackgym_config trackgym_replay)
 target_link_options(fuzz_seed_corpus PRIVATE -fsanitize=fuzzer-no-link)
 trackgym_strict_warnings(fuzz_seed_corpus)

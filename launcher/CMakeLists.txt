@@ -24,7 +24,7 @@ target_link_libraries(trackgym_launcher PUBLIC trackgym_transport trackgym_actor
 trackgym_strict_warnings(trackgym_launcher)
 
 add_executable(trackgym tools/trackgym_main.cc)
-target_link_libraries(trackgym PRIVATE trackgym_launcher CLI11::CLI11)
+target_link_libraries(trackgym PRIVATE trackgym_launcher trackgym_replay CLI11::CLI11)
 # Where the build put the tools, for running from the build tree; installed,
 # they are found next to `trackgym`.
 target_compile_definitions(trackgym PRIVATE

@@ -1,5 +1,12 @@
 # replay_server/: the prioritized sequence replay (table, samplers, remover,
 # rate limiter, checkpoints) — testable without DDS.
+
+# The replay's config sections alone, for any component that reads them.
+add_library(trackgym_replay_config STATIC src/replay_config.cc src/table_config.cc)
+target_include_directories(trackgym_replay_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(trackgym_replay_config PUBLIC trackgym_core)
+trackgym_strict_warnings(trackgym_replay_config)
+
 add_library(trackgym_replay STATIC
   src/experience_log.cc
   src/log_feeder.cc
@@ -10,7 +17,7 @@ add_library(trackgym_replay STATIC
   src/table.cc
   src/uniform_sampler.cc)
 target_include_directories(trackgym_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_replay PUBLIC trackgym_transport)
+target_link_libraries(trackgym_replay PUBLIC trackgym_replay_config trackgym_transport)
 trackgym_strict_warnings(trackgym_replay)
 
 add_executable(trackgym-replay tools/trackgym_replay_main.cc)

@@ -18,6 +18,7 @@ trackgym_strict_warnings(trackgym_test_support)
 # Unit tests of common/ (no DDS traffic).
 add_executable(common_tests
   common/bounded_queue_test.cc
+  common/check_test.cc
   common/cdr_layout_test.cc
   common/config_test.cc
   common/deadline_test.cc
@@ -128,7 +129,7 @@ gtest_discover_tests(launcher_tests TEST_PREFIX "launcher." DISCOVERY_TIMEOUT 60
 add_executable(cluster_tests dds/cluster_test.cc)
 target_compile_definitions(cluster_tests PRIVATE
   TRACKGYM_PATH="$<TARGET_FILE:trackgym>" TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cluster_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
+target_link_libraries(cluster_tests PRIVATE trackgym_test_support trackgym_launcher trackgym_replay GTest::gtest_main)
 add_dependencies(cluster_tests trackgym)
 trackgym_strict_warnings(cluster_tests)
 # The cluster and experiment tests SIGKILL processes that use shared memory

@@ -1,8 +1,9 @@
 #include "trackgym/actor/sequence_builder.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
+
+#include "trackgym/common/check.h"
 
 namespace trackgym::actor {
 
@@ -26,8 +27,8 @@ void SequenceBuilder::Begin(uint64_t episode_id, EncodedObservation first, FlatS
 
 std::vector<msg::Sequence> SequenceBuilder::Act(const std::vector<float>& q_values, int action,
                                                 uint64_t weights_version) {
-  assert(observations_.size() == actions_.size() + 1 && "Act() twice without Step()");
-  assert(action >= 0 && static_cast<size_t>(action) < q_values.size());
+  TRACKGYM_CHECK(max_q_.size() == actions_.size(), "Act() twice without Step(), or after the episode ended");
+  TRACKGYM_CHECK(action >= 0 && static_cast<size_t>(action) < q_values.size(), "an action outside the Q-values");
   weights_version_ = weights_version;
   max_q_.push_back(*std::max_element(q_values.begin(), q_values.end()));
   pending_action_ = action;
@@ -44,7 +45,7 @@ std::vector<msg::Sequence> SequenceBuilder::Act(const std::vector<float>& q_valu
 
 std::vector<msg::Sequence> SequenceBuilder::Step(float reward, StepEnd end, EncodedObservation next,
                                                  FlatState next_state, const std::vector<float>& next_q) {
-  assert(max_q_.size() == actions_.size() + 1 && "Step() without Act()");
+  TRACKGYM_CHECK(max_q_.size() == actions_.size() + 1, "Step() without Act()");
   actions_.push_back(static_cast<uint8_t>(pending_action_));
   taken_q_.push_back(pending_q_);
   rewards_.push_back(reward);
@@ -53,7 +54,7 @@ std::vector<msg::Sequence> SequenceBuilder::Step(float reward, StepEnd end, Enco
   states_.push_back(std::move(next_state));
   std::vector<msg::Sequence> out;
   if (end == StepEnd::kNone) return out;
-  assert((end != StepEnd::kTruncated || !next_q.empty()) && "a truncation needs the final Q-values");
+  TRACKGYM_CHECK(end != StepEnd::kTruncated || !next_q.empty(), "a truncation needs the final Q-values");
   max_q_.push_back(next_q.empty() ? 0.0f : *std::max_element(next_q.begin(), next_q.end()));
   const int n = steps();
   if (covered_until_ < n) {

@@ -1,12 +1,12 @@
 #include "trackgym/launcher/crash_loop_detector.h"
 
-#include <cassert>
+#include "trackgym/common/check.h"
 
 namespace trackgym::launcher {
 
 CrashLoopDetector::CrashLoopDetector(int max_exits, std::chrono::seconds window)
     : max_exits_(max_exits), window_(window) {
-  assert(max_exits_ > 0 && window_.count() > 0);
+  TRACKGYM_CHECK(max_exits_ > 0 && window_.count() > 0, "a crash loop needs a positive count and window");
 }
 
 bool CrashLoopDetector::RecordExit(const std::string& role, Clock::time_point when) {

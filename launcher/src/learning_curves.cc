@@ -6,6 +6,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "trackgym/common/durable_file.h"
 
 namespace trackgym::launcher {
 
@@ -108,11 +112,9 @@ Status Plot(const std::vector<Curve>& curves, double lo, double hi, const std::s
   cv::putText(img, "episode", cv::Point(width / 2 - 30, height - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5, axis, 1,
               cv::LINE_AA);
   cv::putText(img, y_label, cv::Point(left + 6, top + 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, axis, 1, cv::LINE_AA);
-  const std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, img) || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    return Status::Internal("cannot write " + path);
-  }
-  return Status::Ok();
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", img, png)) return Status::Internal("cannot encode " + path + " as PNG");
+  return ReplaceFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 // [lo, hi] on multiples of 50 around every value.

@@ -1,5 +1,10 @@
 #include "trackgym/learner/q_network.h"
 
+#include <sstream>
+#include <string>
+
+#include "trackgym/common/check.h"
+
 namespace trackgym::learner {
 
 torch::Tensor DuelingAggregate(const torch::Tensor& value, const torch::Tensor& advantage) {
@@ -47,11 +52,18 @@ torch::nn::Sequential QNetworkImpl::MakeBranch(int in_channels) {
 
 namespace {
 
+std::string ShapeOf(const torch::Tensor& t) {
+  std::ostringstream out;
+  out << t.sizes();
+  return out.str();
+}
+
 // [B, S + K − 1, C, H, W] → [S·B, K·C, H, W] channels-last, row s·B + b
 // stacking frames s .. s + K − 1 of sequence b.
 torch::Tensor StackFrames(const torch::Tensor& frames, int64_t steps, int64_t k) {
-  TORCH_CHECK(frames.dim() == 5 && frames.size(1) == steps + k - 1, "frame stream of shape ", frames.sizes(),
-              " for ", steps, " observations; expected ", steps + k - 1, " frames");
+  TRACKGYM_CHECK(frames.dim() == 5 && frames.size(1) == steps + k - 1,
+                 "frame stream of shape " + ShapeOf(frames) + " for " + std::to_string(steps) +
+                     " observations; expected " + std::to_string(steps + k - 1) + " frames");
   const int64_t b = frames.size(0), c = frames.size(2), h = frames.size(3), w = frames.size(4);
   // Within a sequence the frames are consecutive, so every stack is K·C·H·W
   // consecutive floats: a view at offset s·C·H·W.
@@ -92,8 +104,8 @@ StackedInput QNetworkImpl::Stack(const NetworkInput& input) const {
   out.depth = StackFrames(input.depth.unsqueeze(2), steps, config_.frame_stack);
   if (config_.use_rgb) out.rgb = StackFrames(input.rgb, steps, config_.frame_stack);
   if (config_.use_vector) {
-    TORCH_CHECK(input.vector.size(1) == steps, "vector input holds ", input.vector.size(1), " steps for ", steps,
-                " observations");
+    TRACKGYM_CHECK(input.vector.size(1) == steps, "vector input holds " + std::to_string(input.vector.size(1)) +
+                                                      " steps for " + std::to_string(steps) + " observations");
     out.vector = input.vector.transpose(0, 1).reshape({steps * b, config_.vector_dim});
   }
   return out;
@@ -139,7 +151,7 @@ void CopyParameters(const QNetwork& from, QNetwork& to) {
   torch::NoGradGuard no_grad;
   const auto source = from->parameters();
   auto target = to->parameters();
-  TORCH_CHECK(source.size() == target.size(), "CopyParameters: different architectures");
+  TRACKGYM_CHECK(source.size() == target.size(), "CopyParameters: different architectures");
   for (size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
 }
 

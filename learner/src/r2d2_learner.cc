@@ -1,5 +1,6 @@
 #include "trackgym/learner/r2d2_learner.h"
 
+#include "trackgym/common/check.h"
 #include "trackgym/learner/precision_scope.h"
 #include "trackgym/learner/sequence_targets.h"
 
@@ -79,8 +80,8 @@ torch::Tensor R2d2Learner::OnlineQ(const StackedInput& observations, const Train
 
 R2d2Learner::Forward R2d2Learner::Compute(const TrainingBatch& batch) {
   const int64_t b = batch.actions.size(0), steps = batch.actions.size(1);
-  TORCH_CHECK(learning_.burn_in < steps, "burn_in (", learning_.burn_in, ") must be shorter than the sequences (",
-              steps, ")");
+  TRACKGYM_CHECK(learning_.burn_in < steps, "burn_in (" + std::to_string(learning_.burn_in) +
+                                                ") must be shorter than the sequences (" + std::to_string(steps) + ")");
   torch::Tensor q_online, q_target;
   {
     const PrecisionScope precision(learning_.precision);

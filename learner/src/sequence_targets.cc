@@ -1,5 +1,7 @@
 #include "trackgym/learner/sequence_targets.h"
 
+#include "trackgym/common/check.h"
+
 namespace trackgym::learner {
 
 torch::Tensor ValueRescale(const torch::Tensor& x, double epsilon) {
@@ -21,7 +23,7 @@ torch::Tensor BootstrapValues(const torch::Tensor& q_online, const torch::Tensor
 torch::Tensor NStepTargets(const torch::Tensor& rewards, const torch::Tensor& discounts,
                            const torch::Tensor& ends, const torch::Tensor& values, double gamma, int n) {
   const int64_t steps = rewards.size(1);
-  TORCH_CHECK(values.size(1) == steps + 1, "NStepTargets: values need T + 1 entries");
+  TRACKGYM_CHECK(values.size(1) == steps + 1, "NStepTargets: values need T + 1 entries");
   const torch::Tensor ended = ends.to(torch::kBool);
   std::vector<torch::Tensor> targets;
   for (int64_t t = 0; t < steps; ++t) {

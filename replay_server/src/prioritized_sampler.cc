@@ -1,8 +1,8 @@
-#include <cassert>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
 
+#include "trackgym/common/check.h"
 #include "trackgym/replay/sampler.h"
 #include "trackgym/replay/sum_tree.h"
 
@@ -33,14 +33,14 @@ class PrioritizedSampler : public Sampler {
 
   void Delete(uint64_t key) override {
     const auto it = slots_.find(key);
-    assert(it != slots_.end());
+    TRACKGYM_CHECK(it != slots_.end(), "Delete() of a key never inserted");
     tree_.Set(it->second, 0.0);
     free_.push_back(it->second);
     slots_.erase(it);
   }
 
   SampledKey Sample(std::mt19937_64& rng) const override {
-    assert(!slots_.empty());
+    TRACKGYM_CHECK(!slots_.empty(), "Sample() of an empty sampler");
     const double total = tree_.total();
     if (total <= 0) {  // every priority zero: fall back to uniform over the keys
       auto it = slots_.begin();

@@ -1,6 +1,6 @@
 #include "trackgym/replay/sum_tree.h"
 
-#include <cassert>
+#include "trackgym/common/check.h"
 
 namespace trackgym::replay {
 
@@ -20,7 +20,7 @@ void SumTree::Grow(size_t min_capacity) {
 }
 
 void SumTree::Set(size_t slot, double value) {
-  assert(value >= 0);
+  TRACKGYM_CHECK(value >= 0, "a negative priority weight");
   if (slot >= capacity_) Grow(slot + 1);
   size_t i = capacity_ + slot;
   nodes_[i] = value;

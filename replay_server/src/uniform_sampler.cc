@@ -1,7 +1,7 @@
-#include <cassert>
 #include <unordered_map>
 #include <vector>
 
+#include "trackgym/common/check.h"
 #include "trackgym/replay/sampler.h"
 
 namespace trackgym::replay {
@@ -18,7 +18,7 @@ class UniformSampler : public Sampler {
   void Update(uint64_t, double) override {}
   void Delete(uint64_t key) override {
     const auto it = index_.find(key);
-    assert(it != index_.end());
+    TRACKGYM_CHECK(it != index_.end(), "Delete() of a key never inserted");
     const size_t i = it->second;
     keys_[i] = keys_.back();
     index_[keys_[i]] = i;
@@ -26,7 +26,7 @@ class UniformSampler : public Sampler {
     index_.erase(key);
   }
   SampledKey Sample(std::mt19937_64& rng) const override {
-    assert(!keys_.empty());
+    TRACKGYM_CHECK(!keys_.empty(), "Sample() of an empty sampler");
     return {keys_[rng() % keys_.size()], 1.0 / static_cast<double>(keys_.size())};
   }
   size_t size() const override { return keys_.size(); }

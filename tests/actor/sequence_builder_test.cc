@@ -159,5 +159,17 @@ TEST(SequenceBuilderTest, TerminalStepDoesNotBootstrap) {
   EXPECT_NEAR(seqs[0].initial_priority(), 8.0, 1e-6);  // |10 − 2|, no γ·max Q(o_1)
 }
 
+// Misuse is a bug in the caller, caught in the release build too (the
+// default build defines NDEBUG, which used to compile these checks out).
+TEST(SequenceBuilderDeathTest, ActingTwiceWithoutAStepOrAnActionOutsideTheQValuesAborts) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  SequenceBuilder b(Config());
+  b.Begin(1, Obs(0), State(0));
+  const std::vector<float> q(6, 0.0f);
+  EXPECT_DEATH(b.Act(q, 6, 1), "check failed: .*an action outside the Q-values");
+  (void)b.Act(q, 1, 1);
+  EXPECT_DEATH(b.Act(q, 1, 1), "check failed: .*Act\\(\\) twice without Step\\(\\)");
+}
+
 }  // namespace
 }  // namespace trackgym::actor
