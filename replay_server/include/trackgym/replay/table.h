@@ -87,7 +87,9 @@ class Table {
   const TableConfig& config() const { return config_; }
 
   // Atomic: `dir/table.bin` then `dir/DONE` (size and CRC), written into a
-  // temporary directory renamed into place.
+  // temporary directory renamed into place. Blocking: every item is
+  // serialised under the table's lock (inserts and samples wait, O(items +
+  // their frames)); the disk writes come after the lock is released.
   Status Checkpoint(const std::string& dir) const;
   // Replaces the contents with a checkpoint's; kDataLoss unless DONE matches.
   Status Restore(const std::string& dir);
