@@ -1,25 +1,22 @@
-# actor/: what an actor process adds to the simulator (sim/): observation
-# encoding, frame stacks for acting, exploration schedules, cutting episodes
+# actor/: what an actor process adds to the simulator (sim/) and the policy
+# (policy/): observation encoding, frame stacks for acting, cutting episodes
 # into sequences, trackgym-actor.
 
 # The actor's config alone, without LibTorch.
 add_library(trackgym_actor_config STATIC src/actor_config.cc)
 target_include_directories(trackgym_actor_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_actor_config PUBLIC trackgym_core)
+target_link_libraries(trackgym_actor_config PUBLIC trackgym_policy_config)
 trackgym_strict_warnings(trackgym_actor_config)
 
-# What an actor process adds to the simulator: observation encoding, frame
-# stacks for acting, exploration schedules, cutting episodes into sequences.
 add_library(trackgym_actor STATIC
   src/episode_runner.cc
-  src/epsilon_schedule.cc
   src/frame_history.cc
   src/observation_encoder.cc
   src/run_seeds.cc
   src/sequence_builder.cc
   src/weights_follower.cc)
 target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_learning trackgym_config)
+target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_policy trackgym_config)
 trackgym_strict_warnings(trackgym_actor)
 
 add_executable(trackgym-actor tools/trackgym_actor_main.cc)

@@ -26,16 +26,17 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/memory_reuse.h"
 #include "trackgym/config/trackgym_config.h"
-#include "trackgym/learner/acting_policy.h"
-#include "trackgym/learner/precision_scope.h"
+#include "trackgym/policy/acting_policy.h"
+#include "trackgym/policy/precision_scope.h"
 #include "trackgym/learner/r2d2_learner.h"
 
 namespace {
 
 using namespace trackgym::learner;
+namespace policy = trackgym::policy;
 using Clock = std::chrono::steady_clock;
 
-TrainingBatch MakeBatch(const ModelConfig& m, int64_t b, int64_t t) {
+TrainingBatch MakeBatch(const policy::ModelConfig& m, int64_t b, int64_t t) {
   TrainingBatch batch;
   batch.observations.depth = torch::rand({b, t + m.frame_stack, m.height, m.width});
   if (m.use_rgb) batch.observations.rgb = torch::rand({b, t + m.frame_stack, 3, m.height, m.width});
@@ -68,7 +69,7 @@ struct ObservationMacs {
   double total() const { return first_conv + rest; }
 };
 
-ObservationMacs Macs(const ModelConfig& m) {
+ObservationMacs Macs(const policy::ModelConfig& m) {
   ObservationMacs macs;
   for (int channels : {m.frame_stack, m.use_rgb ? 3 * m.frame_stack : 0}) {
     if (channels == 0) continue;
@@ -81,7 +82,7 @@ ObservationMacs Macs(const ModelConfig& m) {
       in = m.conv_channels[i];
     }
   }
-  const auto [h, w] = ConvOutputSize(m);
+  const auto [h, w] = policy::ConvOutputSize(m);
   const double branch = double{1} * m.conv_channels.back() * h * w;
   const double features = branch * (m.use_rgb ? 2 : 1) + (m.use_vector ? m.vector_dim : 0);
   macs.rest += features * m.fc_size;
@@ -114,7 +115,7 @@ double PeakGflops(torch::ScalarType dtype) {
 
 struct Row {
   std::string name;
-  ModelConfig model;
+  policy::ModelConfig model;
   LearningConfig learning;
 };
 
@@ -143,7 +144,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows{{"basic", run.model, run.learner}};
   if (!basic_only) {
     for (auto [h, w] : {std::pair{45, 128}, std::pair{90, 256}}) {
-      Row fig5{"fig5", ModelConfig{}, run.learner};
+      Row fig5{"fig5", policy::ModelConfig{}, run.learner};
       fig5.model.height = h;
       fig5.model.width = w;
       rows.push_back(fig5);
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
     learning.burn_in = burn_in;
     learning.threads = threads;
     if (!precision.empty()) learning.precision = precision;
-    ModelConfig model = row.model;
+    policy::ModelConfig model = row.model;
     ApplyAlgorithmPreset(&learning, &model);
     R2d2Learner learner(model, learning);
     const TrainingBatch batch = MakeBatch(model, batch_size, sequence);
@@ -173,11 +174,11 @@ int main(int argc, char** argv) {
     const double full = SecondsPerCall(updates, [&] { learned = learner.Update(batch).learned_steps; });
 
     // Bare: forward over all observations, a scalar loss, backward, Adam.
-    QNetwork net(model);
+    policy::QNetwork net(model);
     torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
     torch::set_num_threads(threads);
     const double bare = SecondsPerCall(updates, [&] {
-      const PrecisionScope scope(learning.precision);
+      const policy::PrecisionScope scope(learning.precision);
       adam.zero_grad();
       const auto q = net->forward(batch.observations, batch.initial_state).first;
       q.square().mean().backward();
@@ -196,12 +197,12 @@ int main(int argc, char** argv) {
     const double peak = learning.precision == "bfloat16" ? peak16 : peak32;
 
     torch::set_num_threads(1);
-    ActingPolicy actor(model, 1);
-    NetworkInput one;
+    policy::ActingPolicy actor(model, 1);
+    policy::NetworkInput one;
     one.depth = torch::rand({1, model.frame_stack, model.height, model.width});
     if (model.use_rgb) one.rgb = torch::rand({1, model.frame_stack, 3, model.height, model.width});
     one.vector = torch::randn({1, 1, model.vector_dim});
-    RecurrentState state = actor.InitialState();
+    policy::RecurrentState state = actor.InitialState();
     const double act = SecondsPerCall(200, [&] { state = actor.Act(one, state, 0.0).state; });
     torch::set_num_threads(threads);
 

@@ -65,15 +65,21 @@ add_test(NAME sim.LinksWithoutDds
 # Learning-core tests (real LibTorch).
 add_executable(learner_tests
   learner/curriculum_tracker_test.cc
-  learner/exploration_test.cc
   learner/learner_test.cc
+  learner/learner_service_test.cc
   learner/memory_task_test.cc
-  learner/network_test.cc
   learner/targets_test.cc)
-target_include_directories(learner_tests PRIVATE learner)
-target_link_libraries(learner_tests PRIVATE trackgym_test_support trackgym_learning GTest::gtest_main)
+target_include_directories(learner_tests PRIVATE learner policy)
+target_link_libraries(learner_tests PRIVATE trackgym_test_support trackgym_learner_service GTest::gtest_main)
 trackgym_strict_warnings(learner_tests)
 gtest_discover_tests(learner_tests TEST_PREFIX "learner." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
+
+# The network, its weights and exploration (real LibTorch).
+add_executable(policy_tests policy/exploration_test.cc policy/network_test.cc)
+target_include_directories(policy_tests PRIVATE policy)
+target_link_libraries(policy_tests PRIVATE trackgym_test_support trackgym_policy GTest::gtest_main)
+trackgym_strict_warnings(policy_tests)
+gtest_discover_tests(policy_tests TEST_PREFIX "policy." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 
 # Replay table tests (no DDS).
 add_executable(replay_tests replay/experience_log_test.cc replay/log_feeder_test.cc replay/sampler_test.cc
@@ -113,7 +119,7 @@ gtest_discover_tests(experience_publisher_tests TEST_PREFIX "dds." DISCOVERY_TIM
 
 # Actor pieces: sequences, exploration, actor/learner input parity (no DDS).
 add_executable(actor_tests actor/actor_parts_test.cc actor/episode_runner_test.cc actor/sequence_builder_test.cc)
-target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor GTest::gtest_main)
+target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor trackgym_learning GTest::gtest_main)
 trackgym_strict_warnings(actor_tests)
 gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 

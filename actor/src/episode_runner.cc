@@ -9,7 +9,7 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-FlatState Flatten(const learner::RecurrentState& state) {
+FlatState Flatten(const policy::RecurrentState& state) {
   FlatState flat;
   if (state.h.defined()) {
     const torch::Tensor h = state.h.reshape({-1}).contiguous(), c = state.c.reshape({-1}).contiguous();
@@ -19,7 +19,7 @@ FlatState Flatten(const learner::RecurrentState& state) {
   return flat;
 }
 
-SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const learner::ModelConfig& model, int actor_id) {
+SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const policy::ModelConfig& model, int actor_id) {
   SequenceBuilderConfig b;
   b.actor_id = static_cast<uint32_t>(actor_id);
   b.length = config.actor.sequence_length;
@@ -34,8 +34,8 @@ SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const learner:
 
 }  // namespace
 
-learner::ModelConfig ActingModel(const TrackGymConfig& config) {
-  learner::ModelConfig model = config.model;
+policy::ModelConfig ActingModel(const TrackGymConfig& config) {
+  policy::ModelConfig model = config.model;
   learner::LearningConfig learning = config.learner;
   learner::ApplyAlgorithmPreset(&learning, &model);
   return model;
@@ -44,8 +44,7 @@ learner::ModelConfig ActingModel(const TrackGymConfig& config) {
 EpisodeRunner::EpisodeRunner(const TrackGymConfig& config, int actor_id, uint64_t policy_seed)
     : model_(ActingModel(config)),
       env_(config.env),
-      policy_(model_, policy_seed,
-              {config.actor.exploration_max_duration, config.actor.exploration_duration_exponent}),
+      policy_(model_, policy_seed, config.actor.exploration_options()),
       encoder_(config.env.camera.max_depth, model_.use_rgb, config.actor.zstd_level),
       history_(model_),
       builder_(BuilderConfig(config, model_, actor_id)) {}
@@ -54,13 +53,13 @@ std::optional<sim::StepResult> EpisodeRunner::Run(uint64_t episode_id, uint64_t 
                                                   const EpisodeHooks& hooks) {
   EncodedObservation observation = encoder_.Encode(env_.Reset(seed));
   history_.Reset(observation);
-  learner::RecurrentState state = policy_.InitialState();
+  policy::RecurrentState state = policy_.InitialState();
   policy_.BeginEpisode();
   builder_.Begin(episode_id, std::move(observation), Flatten(state));
   while (true) {
     const uint64_t weights_version = hooks.before_act();
     const auto act_start = Clock::now();
-    learner::ActResult act = policy_.Act(history_.Input(), state, epsilon);
+    policy::ActResult act = policy_.Act(history_.Input(), state, epsilon);
     act_s_ += Seconds(Clock::now() - act_start);
     if (!hooks.publish(builder_.Act(act.q_values, act.action, weights_version))) return std::nullopt;
     const auto env_start = Clock::now();

@@ -1,10 +1,10 @@
 #include "trackgym/actor/frame_history.h"
 
-#include "trackgym/learner/observation_tensors.h"
+#include "trackgym/policy/observation_tensors.h"
 
 namespace trackgym::actor {
 
-FrameHistory::FrameHistory(const learner::ModelConfig& model) : model_(model) {}
+FrameHistory::FrameHistory(const policy::ModelConfig& model) : model_(model) {}
 
 void FrameHistory::Reset(const EncodedObservation& first) {
   depth_.clear();
@@ -13,15 +13,15 @@ void FrameHistory::Reset(const EncodedObservation& first) {
 }
 
 void FrameHistory::Push(const EncodedObservation& o) {
-  depth_.push_back(learner::DepthTensor(o.depth.data(), o.height, o.width));
-  if (model_.use_rgb) rgb_.push_back(learner::RgbTensor(o.rgb.data(), o.height, o.width));
+  depth_.push_back(policy::DepthTensor(o.depth.data(), o.height, o.width));
+  if (model_.use_rgb) rgb_.push_back(policy::RgbTensor(o.rgb.data(), o.height, o.width));
   while (static_cast<int>(depth_.size()) > model_.frame_stack) depth_.pop_front();
   while (static_cast<int>(rgb_.size()) > model_.frame_stack) rgb_.pop_front();
   vector_ = torch::tensor(o.vector).reshape({1, 1, -1});
 }
 
-learner::NetworkInput FrameHistory::Input() const {
-  learner::NetworkInput input;
+policy::NetworkInput FrameHistory::Input() const {
+  policy::NetworkInput input;
   input.depth = torch::stack(std::vector<torch::Tensor>(depth_.begin(), depth_.end())).unsqueeze(0);
   if (model_.use_rgb) input.rgb = torch::stack(std::vector<torch::Tensor>(rgb_.begin(), rgb_.end())).unsqueeze(0);
   if (model_.use_vector) input.vector = vector_;

@@ -1,9 +1,7 @@
 #include "trackgym/actor/observation_encoder.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "trackgym/common/frame_codec.h"
+#include "trackgym/policy/frame_contract.h"
 
 namespace trackgym::actor {
 
@@ -16,11 +14,8 @@ EncodedObservation ObservationEncoder::Encode(const sim::Observation& observatio
   out.height = camera.height;
   out.width = camera.width;
   out.depth.resize(camera.depth.size());
-  const double scale = 65535.0 / max_depth_;
-  for (size_t i = 0; i < camera.depth.size(); ++i) {
-    const double q = std::round(std::clamp(static_cast<double>(camera.depth[i]), 0.0, max_depth_) * scale);
-    out.depth[i] = static_cast<uint16_t>(q);
-  }
+  const policy::DepthQuantizer quantize(max_depth_);
+  for (size_t i = 0; i < camera.depth.size(); ++i) out.depth[i] = quantize(camera.depth[i]);
   const auto h = static_cast<uint16_t>(camera.height);
   const auto w = static_cast<uint16_t>(camera.width);
   out.depth_frame = EncodeFrame(out.depth.data(), {h, w, 1, FrameDtype::kUint16}, FrameCodec::kZstd, zstd_level_);

@@ -17,7 +17,7 @@
 #include <optional>
 
 #include "trackgym/actor/episode_runner.h"
-#include "trackgym/actor/epsilon_schedule.h"
+#include "trackgym/policy/epsilon_schedule.h"
 #include "trackgym/actor/run_seeds.h"
 #include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/application.h"
@@ -29,7 +29,7 @@
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/config/trackgym_config.h"
-#include "trackgym/learner/weights_message.h"
+#include "trackgym/policy/weights_message.h"
 
 namespace trackgym::actor {
 namespace {
@@ -47,7 +47,7 @@ class ActorApp : public Application {
         max_episodes_(max_episodes),
         instance_("actor-" + std::to_string(actor_id)),
         runner_(config, actor_id, ExplorationSeed(config.actor.seed, actor_id)),
-        epsilon_(config.actor, actor_id, num_actors),
+        epsilon_(config.actor.epsilon_options(), actor_id, num_actors),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-" + instance_, SecurityRole::kActor)),
         experience_(participant_),
         results_(participant_, topics::kEpisodeResults),
@@ -126,7 +126,7 @@ class ActorApp : public Application {
     const uint64_t version = newest->version();
     const uint64_t published_ns = newest->publish_time_ns();
     const uint64_t newest_step = newest->learner_step();
-    if (Status s = runner_.policy().LoadWeights(learner::FromWeightsMessage(std::move(*newest))); !s.ok()) {
+    if (Status s = runner_.policy().LoadWeights(policy::FromWeightsMessage(std::move(*newest))); !s.ok()) {
       spdlog::error("{}: refused weights version {}: {}", instance_, version, s.ToString());
       return false;
     }
@@ -136,7 +136,7 @@ class ActorApp : public Application {
     }
     weights_skipped_ += followed_.Applied(incarnation, version) ? 1 : 0;
     ++weights_applied_;
-    weights_latency_ms_ = static_cast<double>(learner::SystemTimeNs() - published_ns) / 1e6;
+    weights_latency_ms_ = static_cast<double>(policy::SystemTimeNs() - published_ns) / 1e6;
     if (weights_applied_ == 1) {
       spdlog::info("{}: acting with weights version {} from update {}", instance_, version, newest_step);
     }
@@ -244,7 +244,7 @@ class ActorApp : public Application {
   int64_t max_episodes_;
   std::string instance_;
   EpisodeRunner runner_;
-  EpsilonSchedule epsilon_;
+  policy::EpsilonSchedule epsilon_;
   std::shared_ptr<DdsParticipant> participant_;
   ExperiencePublisher experience_;
   TopicWriter<msg::EpisodeResult> results_;

@@ -36,7 +36,7 @@ ModelContract ModelContractOf(const TrackGymConfig& config) {
   // The network the actors and the learner build: the algorithm decides
   // inputs and LSTM (dqn_cnn: depth frames only, no LSTM).
   learner::LearningConfig learning = config.learner;
-  learner::ModelConfig m = config.model;
+  policy::ModelConfig m = config.model;
   learner::ApplyAlgorithmPreset(&learning, &m);
   ModelContract c;
   c.height = static_cast<uint32_t>(m.height);

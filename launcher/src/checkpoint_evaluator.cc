@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "trackgym/common/checkpoint_directory.h"
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/network_weights.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -94,8 +94,8 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   const int64_t update = newest.empty() ? -1 : CheckpointUpdate(newest);
   if (update <= last_update_) return Status::NotFound("no new checkpoint");
   if (Status s = learner_.LoadCheckpoint(newest); !s.ok()) return s;
-  learner::ActingPolicy policy(learner_.model_config(), config_.training.evaluation.seed);
-  if (Status s = policy.LoadWeights(learner::ExportWeights(learner_.policy())); !s.ok()) return s;
+  policy::ActingPolicy policy(learner_.model_config(), config_.training.evaluation.seed);
+  if (Status s = policy.LoadWeights(policy::ExportWeights(learner_.policy())); !s.ok()) return s;
   EvaluationOptions options;
   options.episodes = config_.training.evaluation.episodes;
   options.seed = config_.training.evaluation.seed;

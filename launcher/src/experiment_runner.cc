@@ -226,7 +226,7 @@ int ExperimentRunner::Evaluate(const GridRun& run) {
     const std::string checkpoint = MarkCheckpoint(run.dir, episodes);
     MarkEvaluation m;
     m.episodes = episodes;
-    std::unique_ptr<learner::ActingPolicy> policy;
+    std::unique_ptr<policy::ActingPolicy> policy;
     if (Status s = LoadCheckpointPolicy(config, checkpoint, options.seed, &policy, &m.update); !s.ok()) {
       std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
       return kFailed;

@@ -6,6 +6,7 @@
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/policy/network_weights.h"
 #include "trackgym/sim/drone_env.h"
 #include "trackgym/sim/episode_recorder.h"
 
@@ -16,18 +17,18 @@ double EvaluationResult::mean_interception_steps() const {
 }
 
 Status LoadCheckpointPolicy(const TrackGymConfig& config, const std::string& checkpoint, uint64_t seed,
-                            std::unique_ptr<learner::ActingPolicy>* policy, int64_t* updates) {
+                            std::unique_ptr<policy::ActingPolicy>* policy, int64_t* updates) {
   learner::R2d2Learner trained(config.model, config.learner);
   if (Status s = trained.LoadCheckpoint(checkpoint); !s.ok()) return s;
-  auto loaded = std::make_unique<learner::ActingPolicy>(trained.model_config(), seed);
-  if (Status s = loaded->LoadWeights(learner::ExportWeights(trained.policy())); !s.ok()) return s;
+  auto loaded = std::make_unique<policy::ActingPolicy>(trained.model_config(), seed);
+  if (Status s = loaded->LoadWeights(policy::ExportWeights(trained.policy())); !s.ok()) return s;
   if (updates != nullptr) *updates = trained.updates();
   *policy = std::move(loaded);
   return Status::Ok();
 }
 
-EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner::ModelConfig& model,
-                                learner::ActingPolicy* policy, const EvaluationOptions& options,
+EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
+                                policy::ActingPolicy* policy, const EvaluationOptions& options,
                                 const std::function<bool()>& keep_going) {
   sim::DroneEnv env(env_config);
   actor::ObservationEncoder encoder(env_config.camera.max_depth, model.use_rgb, 1);
@@ -42,11 +43,11 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner:
       recorder->Add(obs, sim::EpisodeRecorder::StartCaption(env.Measure()), 0);
     }
     history.Reset(encoder.Encode(obs));
-    learner::RecurrentState state = policy->InitialState();
+    policy::RecurrentState state = policy->InitialState();
     sim::StepResult step;
     do {
       if (!keep_going()) return result;
-      learner::ActResult act = policy->Act(history.Input(), state, options.epsilon);
+      policy::ActResult act = policy->Act(history.Input(), state, options.epsilon);
       step = env.Step(act.action);
       if (recorder) recorder->Add(step.observation, sim::EpisodeRecorder::StepCaption(step, act.action), step.info.step);
       history.Push(encoder.Encode(step.observation));

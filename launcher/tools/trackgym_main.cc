@@ -60,7 +60,7 @@
 #include "trackgym/launcher/process_supervisor.h"
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/launcher/socket_buffer_check.h"
-#include "trackgym/learner/acting_policy.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/replay/experience_log.h"
 
@@ -721,7 +721,7 @@ class EvalApp : public Application {
   }
 
   int run() override {
-    std::unique_ptr<learner::ActingPolicy> policy;
+    std::unique_ptr<policy::ActingPolicy> policy;
     int64_t updates = 0;
     const auto load = [&](const std::string& path) {
       return LoadCheckpointPolicy(config_, path, options_.seed, &policy, &updates);

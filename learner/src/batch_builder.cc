@@ -5,12 +5,12 @@
 
 #include "trackgym/common/frame_codec.h"
 #include "trackgym/common/wire_enums.h"
-#include "trackgym/learner/observation_tensors.h"
+#include "trackgym/policy/observation_tensors.h"
 
 namespace trackgym::learner {
 namespace {
 
-Status CheckFrame(const msg::Frame& f, const ModelConfig& model, int channels, const char* stream) {
+Status CheckFrame(const msg::Frame& f, const policy::ModelConfig& model, int channels, const char* stream) {
   if (f.height() != model.height || f.width() != model.width || f.channels() != channels) {
     return Status::InvalidArgument(std::string(stream) + " frame " + std::to_string(f.height()) + "x" +
                                    std::to_string(f.width()) + "x" + std::to_string(f.channels()) +
@@ -21,7 +21,7 @@ Status CheckFrame(const msg::Frame& f, const ModelConfig& model, int channels, c
 }
 
 // Decodes frames[0 .. count) into dst [count, ...], repeating the last one up to `total`.
-Status DecodeStream(const std::vector<msg::Frame>& frames, const ModelConfig& model, bool rgb, int64_t total,
+Status DecodeStream(const std::vector<msg::Frame>& frames, const policy::ModelConfig& model, bool rgb, int64_t total,
                     torch::Tensor dst) {
   std::vector<uint8_t> pixels;
   for (int64_t i = 0; i < total; ++i) {
@@ -35,11 +35,11 @@ Status DecodeStream(const std::vector<msg::Frame>& frames, const ModelConfig& mo
     const auto dtype = static_cast<FrameDtype>(f.dtype());
     if (rgb) {
       if (dtype != FrameDtype::kUint8) return Status::InvalidArgument("rgb frames must be uint8");
-      dst[i].copy_(RgbTensor(pixels.data(), model.height, model.width));
+      dst[i].copy_(policy::RgbTensor(pixels.data(), model.height, model.width));
     } else if (dtype == FrameDtype::kUint16) {
-      dst[i].copy_(DepthTensor(reinterpret_cast<const uint16_t*>(pixels.data()), model.height, model.width));
+      dst[i].copy_(policy::DepthTensor(reinterpret_cast<const uint16_t*>(pixels.data()), model.height, model.width));
     } else if (dtype == FrameDtype::kUint8) {
-      dst[i].copy_(DepthTensor(pixels.data(), model.height, model.width));
+      dst[i].copy_(policy::DepthTensor(pixels.data(), model.height, model.width));
     } else {
       return Status::InvalidArgument("depth frames must be uint16 or uint8 (quantized over max_depth)");
     }
@@ -49,7 +49,7 @@ Status DecodeStream(const std::vector<msg::Frame>& frames, const ModelConfig& mo
 
 }  // namespace
 
-Status BuildTrainingBatch(const msg::SampleBatch& batch, const ModelConfig& model, int length,
+Status BuildTrainingBatch(const msg::SampleBatch& batch, const policy::ModelConfig& model, int length,
                           TrainingBatch* out) {
   const int64_t b = static_cast<int64_t>(batch.sequences().size());
   const int64_t t = length;

@@ -9,7 +9,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/learner/r2d2_learner.h"
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/network_weights.h"
 
 namespace trackgym::learner {
 
@@ -34,7 +34,7 @@ struct Counters {
 
 struct CheckpointState {
   Counters counters;
-  ModelConfig model;
+  policy::ModelConfig model;
   LearningConfig learning;
   template <typename A> void Serialize(A* a) {
     a->Visit("counters", &counters);
@@ -86,7 +86,7 @@ Status VerifyManifest(const fs::path& dir) {
 }
 
 // The verified state of the checkpoint in `dir`, for a network like `network`.
-Status ReadCheckpointState(const fs::path& dir, const QNetwork& network, const ModelConfig& model,
+Status ReadCheckpointState(const fs::path& dir, const policy::QNetwork& network, const policy::ModelConfig& model,
                            CheckpointState* state) {
   if (Status s = VerifyManifest(dir); !s.ok()) return s;
   try {
@@ -94,11 +94,11 @@ Status ReadCheckpointState(const fs::path& dir, const QNetwork& network, const M
   } catch (const ConfigError& e) {
     return Status::DataLoss(std::string("checkpoint state: ") + e.what());
   }
-  if (state->counters.architecture != ArchitectureSignature(network)) {
+  if (state->counters.architecture != policy::ArchitectureSignature(network)) {
     return Status::InvalidArgument("checkpoint " + dir.string() + " holds a network of " +
-                                   NetworkShape(state->model) + " (" + state->counters.architecture +
-                                   "); this run's network is " + NetworkShape(model) + " (" +
-                                   ArchitectureSignature(network) + ")");
+                                   policy::NetworkShape(state->model) + " (" + state->counters.architecture +
+                                   "); this run's network is " + policy::NetworkShape(model) + " (" +
+                                   policy::ArchitectureSignature(network) + ")");
   }
   return Status::Ok();
 }
@@ -127,7 +127,7 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
     return fail(Status::Internal(std::string("saving checkpoint: ") + e.what_without_backtrace()));
   }
   CheckpointState state;
-  state.counters = {updates_, ArchitectureSignature(online_)};
+  state.counters = {updates_, policy::ArchitectureSignature(online_)};
   state.model = model_;
   state.learning = learning_;
   files.emplace_back("state.yaml", ConfigToYaml(state));
@@ -147,16 +147,16 @@ Status R2d2Learner::LoadWeights(const std::string& path) {
   const fs::path dir(path);
   CheckpointState state;
   if (Status s = ReadCheckpointState(dir, online_, model_, &state); !s.ok()) return s;
-  QNetwork online(model_), target(model_);
+  policy::QNetwork online(model_), target(model_);
   try {
     torch::load(online, (dir / "online.pt").string());
     torch::load(target, (dir / "target.pt").string());
   } catch (const c10::Error& e) {
     return Status::DataLoss(std::string("checkpoint ") + path + ": " + e.what_without_backtrace());
   }
-  CopyParameters(online, online_);
-  CopyParameters(target, target_);
-  if (averaged_) CopyParameters(online_, averaged_);
+  policy::CopyParameters(online, online_);
+  policy::CopyParameters(target, target_);
+  if (averaged_) policy::CopyParameters(online_, averaged_);
   return Status::Ok();
 }
 
@@ -164,7 +164,7 @@ Status R2d2Learner::LoadCheckpoint(const std::string& path) {
   const fs::path dir(path);
   CheckpointState state;
   if (Status s = ReadCheckpointState(dir, online_, model_, &state); !s.ok()) return s;
-  QNetwork online(model_), target(model_), averaged{nullptr};
+  policy::QNetwork online(model_), target(model_), averaged{nullptr};
   auto optimizer = std::make_unique<torch::optim::Adam>(
       online->parameters(), torch::optim::AdamOptions(learning_.learning_rate).eps(learning_.adam_epsilon));
   try {
@@ -172,12 +172,12 @@ Status R2d2Learner::LoadCheckpoint(const std::string& path) {
     torch::load(target, (dir / "target.pt").string());
     torch::load(*optimizer, (dir / "optimizer.pt").string());
     if (averaged_) {
-      averaged = QNetwork(model_);
+      averaged = policy::QNetwork(model_);
       // A checkpoint of a run without averaging starts the average at its online weights.
       if (fs::exists(dir / kAveraged)) {
         torch::load(averaged, (dir / kAveraged).string());
       } else {
-        CopyParameters(online, averaged);
+        policy::CopyParameters(online, averaged);
       }
     }
   } catch (const c10::Error& e) {

@@ -1,7 +1,7 @@
 #include "trackgym/learner/r2d2_learner.h"
 
 #include "trackgym/common/check.h"
-#include "trackgym/learner/precision_scope.h"
+#include "trackgym/policy/precision_scope.h"
 #include "trackgym/learner/sequence_targets.h"
 
 namespace trackgym::learner {
@@ -10,8 +10,8 @@ using torch::indexing::Slice;
 
 namespace {
 
-NetworkInput Bfloat16(const NetworkInput& in) {
-  NetworkInput out;
+policy::NetworkInput Bfloat16(const policy::NetworkInput& in) {
+  policy::NetworkInput out;
   out.depth = in.depth.to(torch::kBFloat16);
   if (in.rgb.defined()) out.rgb = in.rgb.to(torch::kBFloat16);
   out.vector = in.vector;  // small, and scaled in float32
@@ -27,18 +27,18 @@ torch::Tensor LearnedSteps(const TrainingBatch& batch, int burn_in) {
   return batch.mask.to(torch::kFloat) * learned;
 }
 
-R2d2Learner::R2d2Learner(ModelConfig model, LearningConfig learning)
+R2d2Learner::R2d2Learner(policy::ModelConfig model, LearningConfig learning)
     : model_(std::move(model)), learning_(std::move(learning)) {
   ApplyAlgorithmPreset(&learning_, &model_);
   model_.Validate();
   learning_.Validate();
-  online_ = QNetwork(model_);
-  target_ = QNetwork(model_);
-  CopyParameters(online_, target_);
+  online_ = policy::QNetwork(model_);
+  target_ = policy::QNetwork(model_);
+  policy::CopyParameters(online_, target_);
   for (auto& p : target_->parameters()) p.set_requires_grad(false);
   if (learning_.policy_averaging > 0) {
-    averaged_ = QNetwork(model_);
-    CopyParameters(online_, averaged_);
+    averaged_ = policy::QNetwork(model_);
+    policy::CopyParameters(online_, averaged_);
     for (auto& p : averaged_->parameters()) p.set_requires_grad(false);
   }
   optimizer_ = std::make_unique<torch::optim::Adam>(
@@ -46,14 +46,14 @@ R2d2Learner::R2d2Learner(ModelConfig model, LearningConfig learning)
       torch::optim::AdamOptions(learning_.learning_rate).eps(learning_.adam_epsilon));
 }
 
-torch::Tensor R2d2Learner::OnlineQ(const StackedInput& observations, const TrainingBatch& batch) {
+torch::Tensor R2d2Learner::OnlineQ(const policy::StackedInput& observations, const TrainingBatch& batch) {
   const int64_t b = observations.batch, burn = BurnInSteps(model_, learning_), fc = model_.fc_size;
-  RecurrentState state = batch.initial_state;
+  policy::RecurrentState state = batch.initial_state;
   std::vector<torch::Tensor> q;
   if (burn > 0) {
     // Burn-in: advances the stored state without gradient, except in the
     // sequences that start an episode, whose every step is learned.
-    const StackedInput prefix = observations.Observations(0, burn);
+    const policy::StackedInput prefix = observations.Observations(0, burn);
     torch::Tensor features;
     {
       torch::NoGradGuard no_grad;
@@ -73,7 +73,7 @@ torch::Tensor R2d2Learner::OnlineQ(const StackedInput& observations, const Train
       state = {torch::where(keep, after.h, after.h.detach()), torch::where(keep, after.c, after.c.detach())};
     }
   }
-  const StackedInput rest = observations.Observations(burn, observations.steps);
+  const policy::StackedInput rest = observations.Observations(burn, observations.steps);
   q.push_back(online_->Head(online_->Recur(online_->Encode(rest).view({rest.steps, b, fc}), state).first));
   return torch::cat(q, 0);
 }
@@ -84,11 +84,11 @@ R2d2Learner::Forward R2d2Learner::Compute(const TrainingBatch& batch) {
                                                 ") must be shorter than the sequences (" + std::to_string(steps) + ")");
   torch::Tensor q_online, q_target;
   {
-    const PrecisionScope precision(learning_.precision);
+    const policy::PrecisionScope precision(learning_.precision);
     const bool bf16 = precision.bfloat16();
     // The frames are stacked once, for both networks (in bfloat16 already
     // when the networks run in it: half the bytes to copy).
-    const StackedInput observations = online_->Stack(bf16 ? Bfloat16(batch.observations) : batch.observations);
+    const policy::StackedInput observations = online_->Stack(bf16 ? Bfloat16(batch.observations) : batch.observations);
     q_online = OnlineQ(observations, batch).transpose(0, 1).to(torch::kFloat);  // [B, T + 1, A]
     torch::NoGradGuard no_grad;
     // The target network burns in its own state: the whole sequence in one pass.
@@ -147,7 +147,7 @@ UpdateResult R2d2Learner::Update(const TrainingBatch& batch) {
   result.priorities.assign(priorities.data_ptr<float>(), priorities.data_ptr<float>() + priorities.numel());
   result.update = ++updates_;
   if (updates_ % learning_.target_update_period == 0) {
-    CopyParameters(online_, target_);
+    policy::CopyParameters(online_, target_);
     result.target_updated = true;
   }
   return result;

@@ -1,6 +1,6 @@
-#include "trackgym/learner/acting_policy.h"
+#include "trackgym/policy/acting_policy.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 ActingPolicy::ActingPolicy(const ModelConfig& model, uint64_t seed, const ExplorationOptions& exploration)
     : network_(model), exploration_(exploration, seed) {
@@ -21,4 +21,4 @@ ActResult ActingPolicy::Act(const NetworkInput& observation, const RecurrentStat
   return result;
 }
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -1,22 +1,22 @@
-#include "trackgym/actor/epsilon_schedule.h"
+#include "trackgym/policy/epsilon_schedule.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace trackgym::actor {
+namespace trackgym::policy {
 
-EpsilonSchedule::EpsilonSchedule(const ActorConfig& config, int actor_index, int num_actors)
-    : config_(config) {
+EpsilonSchedule::EpsilonSchedule(const EpsilonScheduleOptions& options, int actor_index, int num_actors)
+    : options_(options) {
   const double position = num_actors > 1 ? static_cast<double>(actor_index) / (num_actors - 1) : 0.0;
-  apex_epsilon_ = std::pow(config.apex_base, 1.0 + config.apex_alpha * position);
+  apex_epsilon_ = std::pow(options.apex_base, 1.0 + options.apex_alpha * position);
 }
 
 double EpsilonSchedule::Value(int64_t env_steps) const {
-  if (config_.epsilon_schedule == "apex") return apex_epsilon_;
-  if (config_.epsilon_schedule == "fixed") return config_.epsilon_start;
+  if (options_.kind == "apex") return apex_epsilon_;
+  if (options_.kind == "fixed") return options_.start;
   const double progress =
-      std::min(1.0, static_cast<double>(env_steps) / static_cast<double>(config_.epsilon_decay_steps));
-  return config_.epsilon_start + (config_.epsilon_end - config_.epsilon_start) * progress;
+      std::min(1.0, static_cast<double>(env_steps) / static_cast<double>(options_.decay_steps));
+  return options_.start + (options_.end - options_.start) * progress;
 }
 
-}  // namespace trackgym::actor
+}  // namespace trackgym::policy

@@ -1,11 +1,11 @@
-#include "trackgym/learner/exploration.h"
+#include "trackgym/policy/exploration.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 namespace {
 
@@ -43,4 +43,4 @@ int Exploration::Choose(int greedy_action, int num_actions, double epsilon, bool
   return held_action_;
 }
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -1,10 +1,10 @@
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/network_weights.h"
 
 #include <cstring>
 
 #include "trackgym/common/checksum.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 std::string ArchitectureSignature(const QNetwork& network) {
   std::string layout;
@@ -63,4 +63,4 @@ Status ImportWeights(const WeightsBlob& blob, QNetwork& network) {
   return Status::Ok();
 }
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -1,6 +1,6 @@
-#include "trackgym/learner/observation_tensors.h"
+#include "trackgym/policy/observation_tensors.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 torch::Tensor DepthTensor(const uint16_t* depth, int height, int width) {
   // from_blob has no uint16 dtype in this LibTorch: widen through int32.
@@ -22,4 +22,4 @@ torch::Tensor RgbTensor(const uint8_t* rgb, int height, int width) {
          255.0f;
 }
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

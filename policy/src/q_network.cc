@@ -1,11 +1,11 @@
-#include "trackgym/learner/q_network.h"
+#include "trackgym/policy/q_network.h"
 
 #include <sstream>
 #include <string>
 
 #include "trackgym/common/check.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 torch::Tensor DuelingAggregate(const torch::Tensor& value, const torch::Tensor& advantage) {
   return value + advantage - advantage.mean(-1, /*keepdim=*/true);
@@ -155,4 +155,4 @@ void CopyParameters(const QNetwork& from, QNetwork& to) {
   for (size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
 }
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

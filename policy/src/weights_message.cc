@@ -1,8 +1,8 @@
-#include "trackgym/learner/weights_message.h"
+#include "trackgym/policy/weights_message.h"
 
 #include <chrono>
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 uint64_t SystemTimeNs() {
   return static_cast<uint64_t>(
@@ -34,4 +34,4 @@ WeightsBlob FromWeightsMessage(msg::Weights&& m) {
   return blob;
 }
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

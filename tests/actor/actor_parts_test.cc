@@ -1,44 +1,40 @@
-// Exploration schedules, and that an actor's network input equals the
-// learner's for the same frames (what the actor acted on is what is learned).
+// That an actor's network input equals the learner's for the same frames
+// (what the actor acted on is what is learned), and the actor's parts.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "trackgym/actor/epsilon_schedule.h"
+#include "trackgym/actor/actor_config.h"
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/actor/sequence_builder.h"
 #include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/message_validation.h"
+#include "trackgym/policy/epsilon_schedule.h"
 #include "trackgym/learner/batch_builder.h"
 
 namespace trackgym::actor {
 namespace {
 
-TEST(EpsilonScheduleTest, ApeXEpsilonsSpanBaseToBaseToThePowerOfOnePlusAlpha) {
-  ActorConfig c;
-  c.epsilon_schedule = "apex";
-  EXPECT_DOUBLE_EQ(EpsilonSchedule(c, 0, 8).Value(0), 0.4);
-  EXPECT_NEAR(EpsilonSchedule(c, 7, 8).Value(0), std::pow(0.4, 8), 1e-12);
-  EXPECT_NEAR(EpsilonSchedule(c, 3, 8).Value(0), std::pow(0.4, 1 + 7.0 * 3 / 7), 1e-12);
-  EXPECT_DOUBLE_EQ(EpsilonSchedule(c, 0, 1).Value(0), 0.4);
-}
-
-TEST(EpsilonScheduleTest, LinearAnnealsThenHolds) {
+TEST(ActorConfigTest, ExplorationKeysReachTheSchedules) {
   ActorConfig c;
   c.epsilon_schedule = "linear";
-  c.epsilon_start = 1.0;
-  c.epsilon_end = 0.1;
-  c.epsilon_decay_steps = 100;
-  const EpsilonSchedule e(c, 2, 4);
-  EXPECT_DOUBLE_EQ(e.Value(0), 1.0);
-  EXPECT_NEAR(e.Value(50), 0.55, 1e-12);
-  EXPECT_DOUBLE_EQ(e.Value(100), 0.1);
-  EXPECT_DOUBLE_EQ(e.Value(1000), 0.1);
+  c.epsilon_start = 0.9;
+  c.epsilon_end = 0.2;
+  c.epsilon_decay_steps = 10;
+  EXPECT_DOUBLE_EQ(policy::EpsilonSchedule(c.epsilon_options(), 0, 2).Value(5), 0.55);
+  c.epsilon_schedule = "apex";
+  c.apex_base = 0.5;
+  c.apex_alpha = 1;
+  EXPECT_DOUBLE_EQ(policy::EpsilonSchedule(c.epsilon_options(), 1, 2).Value(0), 0.25);
+  c.exploration_max_duration = 7;
+  c.exploration_duration_exponent = 3;
+  EXPECT_EQ(c.exploration_options().max_duration, 7);
+  EXPECT_DOUBLE_EQ(c.exploration_options().duration_exponent, 3);
 }
 
-learner::ModelConfig SmallModel() {
-  learner::ModelConfig m;
+policy::ModelConfig SmallModel() {
+  policy::ModelConfig m;
   m.height = 6;
   m.width = 8;
   m.conv_channels = {2};
@@ -95,7 +91,7 @@ TEST(ObservationEncoderTest, DepthIsQuantizedOverMaxDepthAndClipped) {
 }
 
 TEST(ActorLearnerParityTest, ActorInputEqualsLearnerInputForTheSameSteps) {
-  const learner::ModelConfig model = SmallModel();
+  const policy::ModelConfig model = SmallModel();
   const ObservationEncoder encoder(100.0, true, 1);
   SequenceBuilderConfig bc;
   bc.length = 4;
@@ -103,7 +99,7 @@ TEST(ActorLearnerParityTest, ActorInputEqualsLearnerInputForTheSameSteps) {
   bc.history_frames = model.frame_stack - 1;
   SequenceBuilder builder(bc);
   FrameHistory history(model);
-  std::vector<learner::NetworkInput> acted;
+  std::vector<policy::NetworkInput> acted;
   EncodedObservation first = encoder.Encode(RandomObservation(6, 8, 0));
   history.Reset(first);
   builder.Begin(9, first, FlatState{std::vector<float>(3, 0.f), std::vector<float>(3, 0.f)});
@@ -139,7 +135,7 @@ TEST(ActorLearnerParityTest, ActorInputEqualsLearnerInputForTheSameSteps) {
 }
 
 TEST(BatchBuilderTest, SequencesThatDoNotFitTheModelAreRefusedWithTheReason) {
-  const learner::ModelConfig model = SmallModel();
+  const policy::ModelConfig model = SmallModel();
   const ObservationEncoder encoder(100.0, true, 1);
   SequenceBuilderConfig bc;
   bc.length = 2;
@@ -156,7 +152,7 @@ TEST(BatchBuilderTest, SequencesThatDoNotFitTheModelAreRefusedWithTheReason) {
   Status s = learner::BuildTrainingBatch(batch, model, 2, &tb);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("history frames"), std::string::npos) << s.message();
-  learner::ModelConfig wider = model;
+  policy::ModelConfig wider = model;
   wider.width = 10;
   bc.history_frames = 3;
   SequenceBuilder b2(bc);

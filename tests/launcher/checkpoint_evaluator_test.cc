@@ -12,7 +12,7 @@
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/launcher/checkpoint_evaluator.h"
 #include "trackgym/launcher/policy_evaluation.h"
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/network_weights.h"
 #include "trackgym/sim/drone_env.h"
 
 namespace trackgym::launcher {
@@ -75,8 +75,8 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   options.seed = 5;
   EvaluationResult results[2];
   for (EvaluationResult& r : results) {
-    learner::ActingPolicy policy(config.model, 1);
-    ASSERT_TRUE(policy.LoadWeights(learner::ExportWeights(forward.online())).ok());
+    policy::ActingPolicy policy(config.model, 1);
+    ASSERT_TRUE(policy.LoadWeights(policy::ExportWeights(forward.online())).ok());
     r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
   }
   EXPECT_EQ(results[0].episodes, 3);
@@ -87,13 +87,13 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   EXPECT_DOUBLE_EQ(results[0].total_return, results[1].total_return);
 
   learner::R2d2Learner up = AlwaysLearner(config, sim::Action::kUp);
-  learner::ActingPolicy climbing(config.model, 1);
-  ASSERT_TRUE(climbing.LoadWeights(learner::ExportWeights(up.online())).ok());
+  policy::ActingPolicy climbing(config.model, 1);
+  ASSERT_TRUE(climbing.LoadWeights(policy::ExportWeights(up.online())).ok());
   const EvaluationResult climbed = EvaluatePolicy(config.env, config.model, &climbing, options, [] { return true; });
   EXPECT_EQ(climbed.successes(), 0);
   EXPECT_EQ(climbed.ended(Termination::kTimeLimit), 3) << "30 steps of climbing stay below the 100 m ceiling";
 
-  learner::ActingPolicy policy(config.model, 1);
+  policy::ActingPolicy policy(config.model, 1);
   int steps = 0;
   const EvaluationResult stopped =
       EvaluatePolicy(config.env, config.model, &policy, options, [&] { return ++steps <= 2; });
@@ -103,8 +103,8 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
 TEST_F(CheckpointEvaluatorTest, RecordsAVideoAndAPngPerStepOfEachEpisode) {
   const TrackGymConfig config = TinyConfig();
   learner::R2d2Learner forward = AlwaysLearner(config, sim::Action::kForward);
-  learner::ActingPolicy policy(config.model, 1);
-  ASSERT_TRUE(policy.LoadWeights(learner::ExportWeights(forward.online())).ok());
+  policy::ActingPolicy policy(config.model, 1);
+  ASSERT_TRUE(policy.LoadWeights(policy::ExportWeights(forward.online())).ok());
   EvaluationOptions options;
   options.episodes = 2;
   options.record_dir = (run_dir_ / "recorded").string();

@@ -22,7 +22,7 @@
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/learner/r2d2_learner.h"
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/network_weights.h"
 
 namespace trackgym::testing {
 namespace {
@@ -43,7 +43,7 @@ std::vector<uint8_t> OnlineWeights(const std::string& run_dir, const std::string
   learner::R2d2Learner learner(config.model, config.learner);
   const Status s = learner.LoadCheckpoint(checkpoint);
   EXPECT_TRUE(s.ok()) << s.ToString();
-  return learner::ExportWeights(learner.online()).bytes;
+  return policy::ExportWeights(learner.online()).bytes;
 }
 
 class ExperimentTest : public TrackGymTest {

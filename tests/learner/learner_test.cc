@@ -1,4 +1,5 @@
-// R2d2Learner: burn-in, IS weights, priorities, target copies, checkpoints.
+// R2d2Learner: burn-in, IS weights, priorities, target copies, checkpoints;
+// the algorithm presets of Table I.
 #include "trackgym/learner/r2d2_learner.h"
 
 #include <gtest/gtest.h>
@@ -10,13 +11,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "child_process.h"
 #include "learner_batches.h"
 #include "small_disk.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/learner/sequence_targets.h"
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/network_weights.h"
 
 namespace trackgym::learner {
 namespace {
@@ -26,10 +28,36 @@ using testing::TinyLearning;
 using testing::TinyModel;
 
 // Every parameter of `network`, flattened into one tensor.
-torch::Tensor ExportWeightsTensor(const QNetwork& network) {
+torch::Tensor ExportWeightsTensor(const policy::QNetwork& network) {
   std::vector<torch::Tensor> flat;
   for (const auto& p : network->parameters()) flat.push_back(p.detach().reshape({-1}));
   return torch::cat(flat);
+}
+
+TEST(AlgorithmPresetTest, TableIRowsSetWhatThePaperVaries) {
+  LearningConfig learning;
+  policy::ModelConfig model = TinyModel();
+  learning.algorithm = "dqn_cnn";
+  ApplyAlgorithmPreset(&learning, &model);
+  EXPECT_FALSE(model.use_rgb);
+  EXPECT_FALSE(model.use_vector);
+  EXPECT_EQ(model.lstm_size, 0);
+  EXPECT_FALSE(model.dueling);
+  EXPECT_FALSE(learning.double_q);
+
+  for (auto [name, dueling, double_q] : {std::tuple{"dqn", false, false}, std::tuple{"double", false, true},
+                                          std::tuple{"dueling", true, false},
+                                          std::tuple{"double_dueling", true, true}}) {
+    LearningConfig l;
+    policy::ModelConfig m = TinyModel();
+    l.algorithm = name;
+    ApplyAlgorithmPreset(&l, &m);
+    EXPECT_EQ(m.dueling, dueling) << name;
+    EXPECT_EQ(l.double_q, double_q) << name;
+    EXPECT_GT(m.lstm_size, 0) << name;
+    EXPECT_TRUE(m.use_rgb) << name;
+    EXPECT_TRUE(m.use_vector) << name;
+  }
 }
 
 TEST(R2d2LearnerTest, BurnInStepsContributeNoLoss) {
@@ -62,24 +90,24 @@ TEST(R2d2LearnerTest, ASequenceThatStartsAnEpisodeLearnsEveryStep) {
   no_burn_in.burn_in = 0;
   torch::manual_seed(1);
   R2d2Learner same(TinyModel(), no_burn_in);  // the same initial weights
-  ASSERT_EQ(ExportWeights(same.online()).bytes, ExportWeights(learner.online()).bytes);
+  ASSERT_EQ(policy::ExportWeights(same.online()).bytes, policy::ExportWeights(learner.online()).bytes);
   EXPECT_TRUE(torch::allclose(same.TdErrors(batch)[1], td[1], 1e-5, 1e-6));
 
   // Its burn-in steps alone move the weights; another sequence's do not.
   batch.mask.slice(1, 2).zero_();
-  const auto before = ExportWeights(learner.online()).bytes;
+  const auto before = policy::ExportWeights(learner.online()).bytes;
   batch.starts_episode = torch::tensor({false, false, false});
   EXPECT_EQ(learner.Update(batch).grad_norm, 0.0);
-  EXPECT_EQ(ExportWeights(learner.online()).bytes, before);
+  EXPECT_EQ(policy::ExportWeights(learner.online()).bytes, before);
   batch.starts_episode = torch::tensor({false, true, false});
   const UpdateResult result = learner.Update(batch);
   EXPECT_GT(result.grad_norm, 0.0);
   EXPECT_EQ(result.learned_steps, 2);
-  EXPECT_NE(ExportWeights(learner.online()).bytes, before);
+  EXPECT_NE(policy::ExportWeights(learner.online()).bytes, before);
 }
 
 TEST(R2d2LearnerTest, WithoutAnLstmThereIsNothingToBurnInAndEveryStepIsLearned) {
-  ModelConfig model = TinyModel();
+  policy::ModelConfig model = TinyModel();
   model.lstm_size = 0;
   R2d2Learner learner(model, TinyLearning());  // burn_in 2, ignored
   const torch::Tensor td = learner.TdErrors(RandomBatch(model, 3, 6, 2));
@@ -156,12 +184,12 @@ TEST(R2d2LearnerTest, TargetNetworkIsCopiedEveryKUpdates) {
   learning.target_update_period = 3;
   R2d2Learner learner(TinyModel(), learning);
   const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 4);
-  const auto target_before = ExportWeights(learner.target()).bytes;
+  const auto target_before = policy::ExportWeights(learner.target()).bytes;
   EXPECT_FALSE(learner.Update(batch).target_updated);
   EXPECT_FALSE(learner.Update(batch).target_updated);
-  EXPECT_EQ(ExportWeights(learner.target()).bytes, target_before);
+  EXPECT_EQ(policy::ExportWeights(learner.target()).bytes, target_before);
   EXPECT_TRUE(learner.Update(batch).target_updated);
-  EXPECT_EQ(ExportWeights(learner.target()).bytes, ExportWeights(learner.online()).bytes);
+  EXPECT_EQ(policy::ExportWeights(learner.target()).bytes, policy::ExportWeights(learner.online()).bytes);
 }
 
 class CheckpointTest : public ::testing::Test {
@@ -183,15 +211,15 @@ TEST_F(CheckpointTest, ResumingContinuesBitExact) {
   R2d2Learner b(TinyModel(), learning);
   ASSERT_TRUE(b.LoadCheckpoint(Path("ckpt")).ok());
   EXPECT_EQ(b.updates(), 3);
-  EXPECT_EQ(ExportWeights(b.online()).bytes, ExportWeights(a.online()).bytes);
-  EXPECT_EQ(ExportWeights(b.target()).bytes, ExportWeights(a.target()).bytes);
-  EXPECT_EQ(ExportWeights(b.policy()).bytes, ExportWeights(a.policy()).bytes) << "the averaged policy too";
+  EXPECT_EQ(policy::ExportWeights(b.online()).bytes, policy::ExportWeights(a.online()).bytes);
+  EXPECT_EQ(policy::ExportWeights(b.target()).bytes, policy::ExportWeights(a.target()).bytes);
+  EXPECT_EQ(policy::ExportWeights(b.policy()).bytes, policy::ExportWeights(a.policy()).bytes) << "the averaged policy too";
   for (int i = 0; i < 2; ++i) {
     const UpdateResult ra = a.Update(b2), rb = b.Update(b2);
     EXPECT_EQ(ra.loss, rb.loss);
   }
-  EXPECT_EQ(ExportWeights(b.online()).bytes, ExportWeights(a.online()).bytes) << "optimizer state restored";
-  EXPECT_EQ(ExportWeights(b.policy()).bytes, ExportWeights(a.policy()).bytes);
+  EXPECT_EQ(policy::ExportWeights(b.online()).bytes, policy::ExportWeights(a.online()).bytes) << "optimizer state restored";
+  EXPECT_EQ(policy::ExportWeights(b.policy()).bytes, policy::ExportWeights(a.policy()).bytes);
 }
 
 TEST_F(CheckpointTest, AFullDiskLeavesNoBrokenCheckpointAndNoTemporaryFiles) {
@@ -209,7 +237,7 @@ TEST_F(CheckpointTest, AFullDiskLeavesNoBrokenCheckpointAndNoTemporaryFiles) {
   ASSERT_TRUE(a.SaveCheckpoint(Path("disk") + "/checkpoint-1").ok()) << "space again: written";
   R2d2Learner b(TinyModel(), TinyLearning());
   ASSERT_TRUE(b.LoadCheckpoint(Path("disk") + "/checkpoint-1").ok());
-  EXPECT_EQ(ExportWeights(b.online()).bytes, ExportWeights(a.online()).bytes);
+  EXPECT_EQ(policy::ExportWeights(b.online()).bytes, policy::ExportWeights(a.online()).bytes);
 }
 
 TEST_F(CheckpointTest, TruncatedCorruptOrIncompleteCheckpointsAreRefused) {
@@ -217,7 +245,7 @@ TEST_F(CheckpointTest, TruncatedCorruptOrIncompleteCheckpointsAreRefused) {
   a.Update(RandomBatch(TinyModel(), 2, 6, 8));
   ASSERT_TRUE(a.SaveCheckpoint(Path("good")).ok());
   R2d2Learner b(TinyModel(), TinyLearning());
-  const auto before = ExportWeights(b.online()).bytes;
+  const auto before = policy::ExportWeights(b.online()).bytes;
 
   for (const char* name : {"truncated", "corrupt", "incomplete"}) {
     std::filesystem::copy(Path("good"), Path(name));
@@ -238,7 +266,7 @@ TEST_F(CheckpointTest, TruncatedCorruptOrIncompleteCheckpointsAreRefused) {
   const Status incomplete = b.LoadCheckpoint(Path("incomplete"));
   EXPECT_EQ(incomplete.code(), StatusCode::kDataLoss);
   EXPECT_NE(incomplete.message().find("incomplete"), std::string::npos);
-  EXPECT_EQ(ExportWeights(b.online()).bytes, before) << "a refused checkpoint changes nothing";
+  EXPECT_EQ(policy::ExportWeights(b.online()).bytes, before) << "a refused checkpoint changes nothing";
   EXPECT_TRUE(b.LoadCheckpoint(Path("good")).ok());
 }
 
@@ -247,7 +275,7 @@ TEST_F(CheckpointTest, ResumeFallsBackToTheNewestCheckpointThatLoads) {
   R2d2Learner a(TinyModel(), TinyLearning());
   a.Update(RandomBatch(TinyModel(), 2, 6, 8));
   ASSERT_TRUE(a.SaveCheckpoint(Path("run/checkpoint-1")).ok());
-  const auto first = ExportWeights(a.online()).bytes;
+  const auto first = policy::ExportWeights(a.online()).bytes;
   a.Update(RandomBatch(TinyModel(), 2, 6, 9));
   ASSERT_TRUE(a.SaveCheckpoint(Path("run/checkpoint-2")).ok());
   std::filesystem::resize_file(Path("run/checkpoint-2/online.pt"), 100);  // bit rot after it was published
@@ -259,7 +287,7 @@ TEST_F(CheckpointTest, ResumeFallsBackToTheNewestCheckpointThatLoads) {
   EXPECT_EQ(loaded, Path("run/checkpoint-1"));
   EXPECT_EQ(refused.code(), StatusCode::kDataLoss);
   EXPECT_NE(refused.message().find("online.pt"), std::string::npos) << refused.ToString();
-  EXPECT_EQ(ExportWeights(b.online()).bytes, first);
+  EXPECT_EQ(policy::ExportWeights(b.online()).bytes, first);
   EXPECT_EQ(b.updates(), 1);
 
   std::filesystem::resize_file(Path("run/checkpoint-1/online.pt"), 100);
@@ -270,7 +298,7 @@ TEST_F(CheckpointTest, ResumeFallsBackToTheNewestCheckpointThatLoads) {
 TEST_F(CheckpointTest, AnotherArchitectureIsRefused) {
   R2d2Learner a(TinyModel(), TinyLearning());
   ASSERT_TRUE(a.SaveCheckpoint(Path("ckpt")).ok());
-  ModelConfig other = TinyModel();
+  policy::ModelConfig other = TinyModel();
   other.lstm_size = 16;
   R2d2Learner b(other, TinyLearning());
   EXPECT_EQ(b.LoadCheckpoint(Path("ckpt")).code(), StatusCode::kInvalidArgument);
@@ -282,8 +310,8 @@ TEST_F(CheckpointTest, WeightsAloneTransferToANewRun) {
   LearningConfig complex = TinyLearning();
   complex.learning_rate = 3e-4;  // a new run, other hyper-parameters, same network
   R2d2Learner transfer(TinyModel(), complex);
-  ASSERT_TRUE(ImportWeights(ExportWeights(basic.online()), transfer.online()).ok());
-  EXPECT_EQ(ExportWeights(transfer.online()).bytes, ExportWeights(basic.online()).bytes);
+  ASSERT_TRUE(policy::ImportWeights(policy::ExportWeights(basic.online()), transfer.online()).ok());
+  EXPECT_EQ(policy::ExportWeights(transfer.online()).bytes, policy::ExportWeights(basic.online()).bytes);
   EXPECT_EQ(transfer.updates(), 0);
 }
 

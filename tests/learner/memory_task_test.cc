@@ -12,7 +12,7 @@
 #include <deque>
 #include <random>
 
-#include "trackgym/learner/acting_policy.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 
 namespace trackgym::learner {
@@ -31,8 +31,8 @@ struct Sequence {
   torch::Tensor h, c;   // [L] at the first observation (empty without LSTM)
 };
 
-ModelConfig MemoryModel(int lstm_size) {
-  ModelConfig m;
+policy::ModelConfig MemoryModel(int lstm_size) {
+  policy::ModelConfig m;
   m.height = m.width = kSide;
   m.frame_stack = kStack;
   m.use_rgb = false;
@@ -76,15 +76,15 @@ class MemoryTaskRunner {
       frames.push_back(t == kCueStep ? torch::full({kSide, kSide}, cue ? 1.0f : 0.5f)
                                      : torch::zeros({kSide, kSide}));
     }
-    RecurrentState state = actor_.InitialState();
-    std::vector<RecurrentState> states;
+    policy::RecurrentState state = actor_.InitialState();
+    std::vector<policy::RecurrentState> states;
     std::vector<int64_t> actions;
     std::vector<float> rewards;
     for (int t = 0; t < kEpisodeSteps; ++t) {
       states.push_back(state);
-      NetworkInput obs;
+      policy::NetworkInput obs;
       obs.depth = torch::stack(std::vector<torch::Tensor>(frames.begin() + t, frames.begin() + t + kStack)).unsqueeze(0);
-      const ActResult r = actor_.Act(obs, state, epsilon);
+      const policy::ActResult r = actor_.Act(obs, state, epsilon);
       state = r.state;
       actions.push_back(r.action);
       rewards.push_back(t == kEpisodeSteps - 1 ? (r.action == cue ? 1.0f : -1.0f) : 0.0f);
@@ -129,7 +129,7 @@ class MemoryTaskRunner {
   size_t stored() const { return buffer_.size(); }
 
  private:
-  void SyncActor() { ASSERT_TRUE(actor_.LoadWeights(ExportWeights(learner_.online())).ok()); }
+  void SyncActor() { ASSERT_TRUE(actor_.LoadWeights(policy::ExportWeights(learner_.online())).ok()); }
 
   TrainingBatch Sample(int size) {
     std::vector<torch::Tensor> depth, actions, rewards, discounts, ends, h, c;
@@ -155,9 +155,9 @@ class MemoryTaskRunner {
     return b;
   }
 
-  ModelConfig model_;
+  policy::ModelConfig model_;
   R2d2Learner learner_;
-  ActingPolicy actor_;
+  policy::ActingPolicy actor_;
   std::mt19937_64 rng_;
   std::deque<Sequence> buffer_;
 };

@@ -1,4 +1,5 @@
-#include "trackgym/learner/exploration.h"
+#include "trackgym/policy/exploration.h"
+#include "trackgym/policy/epsilon_schedule.h"
 
 #include <cmath>
 #include <map>
@@ -7,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 namespace {
 
 constexpr int kGreedy = 4;
@@ -31,6 +32,27 @@ std::vector<int> RunLengths(Exploration* exploration, int num_actions, double ep
     action = a;
   }
   return lengths;
+}
+
+TEST(EpsilonScheduleTest, ApeXEpsilonsSpanBaseToBaseToThePowerOfOnePlusAlpha) {
+  EpsilonScheduleOptions apex;  // base 0.4, alpha 7
+  EXPECT_DOUBLE_EQ(EpsilonSchedule(apex, 0, 8).Value(0), 0.4);
+  EXPECT_NEAR(EpsilonSchedule(apex, 7, 8).Value(0), std::pow(0.4, 8), 1e-12);
+  EXPECT_NEAR(EpsilonSchedule(apex, 3, 8).Value(0), std::pow(0.4, 1 + 7.0 * 3 / 7), 1e-12);
+  EXPECT_DOUBLE_EQ(EpsilonSchedule(apex, 0, 1).Value(0), 0.4);
+}
+
+TEST(EpsilonScheduleTest, LinearAnnealsThenHolds) {
+  EpsilonScheduleOptions linear;
+  linear.kind = "linear";
+  linear.start = 1.0;
+  linear.end = 0.1;
+  linear.decay_steps = 100;
+  const EpsilonSchedule e(linear, 2, 4);
+  EXPECT_DOUBLE_EQ(e.Value(0), 1.0);
+  EXPECT_NEAR(e.Value(50), 0.55, 1e-12);
+  EXPECT_DOUBLE_EQ(e.Value(100), 0.1);
+  EXPECT_DOUBLE_EQ(e.Value(1000), 0.1);
 }
 
 TEST(ExplorationTest, PlainEpsilonGreedyExploresAtRateEpsilonOneStepAtATime) {
@@ -98,4 +120,4 @@ TEST(ExplorationTest, BadOptionsThrow) {
 }
 
 }  // namespace
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -1,15 +1,16 @@
 // The Q-network, its variants, the weights blob and the acting API.
 #include <gtest/gtest.h>
 
-#include "learner_batches.h"
-#include "trackgym/learner/acting_policy.h"
-#include "trackgym/learner/q_network.h"
-#include "trackgym/learner/weights_blob.h"
+#include "policy_inputs.h"
+#include "trackgym/policy/acting_policy.h"
+#include "trackgym/policy/q_network.h"
+#include "trackgym/policy/network_weights.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 namespace {
 
-using testing::RandomBatch;
+using testing::RandomInput;
+using testing::RandomState;
 using testing::TinyModel;
 
 TEST(DuelingTest, MeanAdvantageIsZeroPerSampleWhateverTheRestOfTheBatch) {
@@ -26,13 +27,13 @@ TEST(DuelingTest, MeanAdvantageIsZeroPerSampleWhateverTheRestOfTheBatch) {
 TEST(QNetworkTest, EachSampleIsIndependentOfItsBatch) {
   torch::manual_seed(2);
   QNetwork net(TinyModel());
-  const TrainingBatch batch = RandomBatch(TinyModel(), 3, 4, 7);
-  const auto state = batch.initial_state;
-  const torch::Tensor together = net->forward(batch.observations, state).first;
+  const NetworkInput observations = RandomInput(TinyModel(), 3, 5);
+  const RecurrentState state = RandomState(TinyModel(), 3);
+  const torch::Tensor together = net->forward(observations, state).first;
   NetworkInput first;
-  first.depth = batch.observations.depth.slice(0, 0, 1);
-  first.rgb = batch.observations.rgb.slice(0, 0, 1);
-  first.vector = batch.observations.vector.slice(0, 0, 1);
+  first.depth = observations.depth.slice(0, 0, 1);
+  first.rgb = observations.rgb.slice(0, 0, 1);
+  first.vector = observations.vector.slice(0, 0, 1);
   const torch::Tensor alone = net->forward(first, {state.h.slice(0, 0, 1), state.c.slice(0, 0, 1)}).first;
   EXPECT_TRUE(torch::allclose(together[0], alone[0], 1e-5, 1e-6));
   EXPECT_EQ(together.sizes(), (std::vector<int64_t>{3, 5, 6}));
@@ -42,23 +43,21 @@ TEST(QNetworkTest, AnObservationSeesOnlyItsOwnFrameStack) {
   ModelConfig model = TinyModel();
   model.lstm_size = 0;  // no memory: Q(s_t) depends on frames t .. t+K−1 and vector t only
   QNetwork net(model);
-  TrainingBatch batch = RandomBatch(model, 1, 6, 3);
-  const torch::Tensor before = net->forward(batch.observations, {}).first;
-  batch.observations.depth[0][0].fill_(0.9);  // the oldest history frame: only in s_0's stack
-  const torch::Tensor after = net->forward(batch.observations, {}).first;
+  torch::manual_seed(3);
+  NetworkInput observations = RandomInput(model, 1, 7);
+  const torch::Tensor before = net->forward(observations, {}).first;
+  observations.depth[0][0].fill_(0.9);  // the oldest history frame: only in s_0's stack
+  const torch::Tensor after = net->forward(observations, {}).first;
   EXPECT_FALSE(torch::equal(before[0][0], after[0][0]));
   EXPECT_TRUE(torch::equal(before.slice(1, 1), after.slice(1, 1)));
 }
 
-TEST(QNetworkTest, VariantsHaveTheirParts) {
-  LearningConfig learning;
-  ModelConfig model = TinyModel();
-  learning.algorithm = "dqn_cnn";
-  ApplyAlgorithmPreset(&learning, &model);
-  EXPECT_FALSE(model.use_rgb);
-  EXPECT_EQ(model.lstm_size, 0);
-  EXPECT_FALSE(model.dueling);
-  EXPECT_FALSE(learning.double_q);
+TEST(QNetworkTest, TheDepthOnlyFeedForwardVariantHasNoRgbOrLstmParts) {
+  ModelConfig model = TinyModel();  // the DQN_CNN baseline (Fig. 8)
+  model.use_rgb = false;
+  model.use_vector = false;
+  model.lstm_size = 0;
+  model.dueling = false;
   QNetwork cnn(model);
   for (const auto& p : cnn->named_parameters()) {
     EXPECT_EQ(p.key().find("rgb"), std::string::npos);
@@ -67,19 +66,6 @@ TEST(QNetworkTest, VariantsHaveTheirParts) {
   NetworkInput depth_only;
   depth_only.depth = torch::rand({2, 4 + 3, model.height, model.width});
   EXPECT_EQ(cnn->forward(depth_only, {}).first.sizes(), (std::vector<int64_t>{2, 4, 6}));
-
-  for (auto [name, dueling, double_q] : {std::tuple{"dqn", false, false}, std::tuple{"double", false, true},
-                                          std::tuple{"dueling", true, false},
-                                          std::tuple{"double_dueling", true, true}}) {
-    LearningConfig l;
-    ModelConfig m = TinyModel();
-    l.algorithm = name;
-    ApplyAlgorithmPreset(&l, &m);
-    EXPECT_EQ(m.dueling, dueling) << name;
-    EXPECT_EQ(l.double_q, double_q) << name;
-    EXPECT_GT(m.lstm_size, 0) << name;
-    EXPECT_TRUE(m.use_rgb) << name;
-  }
 }
 
 TEST(QNetworkTest, PaperResolutionWorks) {
@@ -128,17 +114,18 @@ TEST(WeightsBlobTest, WrongArchitectureOrCorruptBlobIsRefusedAndLeavesTheNetwork
 
 TEST(ActingPolicyTest, GreedyPicksTheArgmaxAndEpsilonOneIsRandom) {
   ActingPolicy policy(TinyModel(), 1);
-  const TrainingBatch batch = RandomBatch(TinyModel(), 1, 0, 5);  // one observation
+  torch::manual_seed(5);
+  const NetworkInput observation = RandomInput(TinyModel(), 1, 1);
   auto state = policy.InitialState();
-  const ActResult greedy = policy.Act(batch.observations, state, 0.0);
+  const ActResult greedy = policy.Act(observation, state, 0.0);
   ASSERT_EQ(greedy.q_values.size(), 6u);
   EXPECT_TRUE(greedy.greedy);
   EXPECT_EQ(greedy.action, std::max_element(greedy.q_values.begin(), greedy.q_values.end()) - greedy.q_values.begin());
   EXPECT_FALSE(torch::equal(greedy.state.h, state.h)) << "the LSTM state advances";
   std::vector<int> counts(6, 0);
-  for (int i = 0; i < 600; ++i) ++counts[policy.Act(batch.observations, state, 1.0).action];
+  for (int i = 0; i < 600; ++i) ++counts[policy.Act(observation, state, 1.0).action];
   for (int c : counts) EXPECT_GT(c, 60);
 }
 
 }  // namespace
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <string>
 
+#include "trackgym/policy/epsilon_schedule.h"
+#include "trackgym/policy/exploration.h"
+
 namespace trackgym::actor {
 
 struct ActorConfig {
@@ -47,6 +50,13 @@ struct ActorConfig {
     a->Visit("zstd_level", &zstd_level);
   }
   void Validate() const;
+
+  policy::EpsilonScheduleOptions epsilon_options() const {
+    return {epsilon_schedule, apex_base, apex_alpha, epsilon_start, epsilon_end, epsilon_decay_steps};
+  }
+  policy::ExplorationOptions exploration_options() const {
+    return {exploration_max_duration, exploration_duration_exponent};
+  }
 };
 
 }  // namespace trackgym::actor

@@ -20,13 +20,13 @@
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/actor/sequence_builder.h"
 #include "trackgym/config/trackgym_config.h"
-#include "trackgym/learner/acting_policy.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/sim/drone_env.h"
 
 namespace trackgym::actor {
 
 // The model an actor acts with: config.model after the algorithm preset.
-learner::ModelConfig ActingModel(const TrackGymConfig& config);
+policy::ModelConfig ActingModel(const TrackGymConfig& config);
 
 struct EpisodeHooks {
   // Before every action; returns the weights version the action is chosen with.
@@ -48,16 +48,16 @@ class EpisodeRunner {
   std::optional<sim::StepResult> Run(uint64_t episode_id, uint64_t seed, double epsilon, const EpisodeHooks& hooks);
 
   sim::DroneEnv& env() { return env_; }
-  learner::ActingPolicy& policy() { return policy_; }
+  policy::ActingPolicy& policy() { return policy_; }
 
   int64_t env_steps() const { return env_steps_; }
   double act_seconds() const { return act_s_; }  // in the Q-network
   double env_seconds() const { return env_s_; }  // in the environment (physics and rendering)
 
  private:
-  learner::ModelConfig model_;
+  policy::ModelConfig model_;
   sim::DroneEnv env_;
-  learner::ActingPolicy policy_;
+  policy::ActingPolicy policy_;
   ObservationEncoder encoder_;
   FrameHistory history_;
   SequenceBuilder builder_;

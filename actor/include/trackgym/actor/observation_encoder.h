@@ -1,6 +1,6 @@
 #pragma once
 // ObservationEncoder: an environment observation in the form actors send and
-// the network reads (see trackgym/learner/observation_tensors.h): depth
+// the network reads (see trackgym/policy/observation_tensors.h): depth
 // quantized to uint16 over [0, max_depth], RGB as is, the vector as
 // measured. Stateless apart from its config; thread-safe; O(pixels).
 

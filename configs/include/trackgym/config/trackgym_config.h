@@ -8,6 +8,7 @@
 #include "trackgym/common/transport_config.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/learner/training_config.h"
+#include "trackgym/policy/model_config.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/sim/env_config.h"
 
@@ -17,7 +18,7 @@ struct TrackGymConfig {
   TransportConfig transport;
   LoggingConfig logging;
   sim::EnvConfig env;
-  learner::ModelConfig model;
+  policy::ModelConfig model;
   learner::LearningConfig learner;
   replay::ReplayConfig replay;
   actor::ActorConfig actor;

@@ -17,7 +17,7 @@
 #include "trackgym/common/status.h"
 #include "trackgym/common/wire_enums.h"
 #include "trackgym/config/trackgym_config.h"
-#include "trackgym/learner/acting_policy.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/sim/env_config.h"
 
@@ -52,12 +52,12 @@ struct EvaluationResult {
 // else its online ones. `updates` (optional): the checkpoint's update count.
 // Errors of R2d2Learner::LoadCheckpoint.
 Status LoadCheckpointPolicy(const TrackGymConfig& config, const std::string& checkpoint, uint64_t seed,
-                            std::unique_ptr<learner::ActingPolicy>* policy, int64_t* updates = nullptr);
+                            std::unique_ptr<policy::ActingPolicy>* policy, int64_t* updates = nullptr);
 
 // Plays up to options.episodes episodes with `policy`; stops early (between
 // steps; the unfinished episode is not counted) once keep_going() is false.
-EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const learner::ModelConfig& model,
-                                learner::ActingPolicy* policy, const EvaluationOptions& options,
+EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
+                                policy::ActingPolicy* policy, const EvaluationOptions& options,
                                 const std::function<bool()>& keep_going);
 
 }  // namespace trackgym::launcher

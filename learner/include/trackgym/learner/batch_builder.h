@@ -17,7 +17,7 @@
 
 namespace trackgym::learner {
 
-Status BuildTrainingBatch(const msg::SampleBatch& batch, const ModelConfig& model, int length,
+Status BuildTrainingBatch(const msg::SampleBatch& batch, const policy::ModelConfig& model, int length,
                           TrainingBatch* out);
 
 }  // namespace trackgym::learner

@@ -19,19 +19,19 @@
 
 #include "trackgym/common/status.h"
 #include "trackgym/learner/learner_config.h"
-#include "trackgym/learner/q_network.h"
+#include "trackgym/policy/q_network.h"
 
 namespace trackgym::learner {
 
 // B sequences of T steps: T + 1 observations (see QNetwork for layouts).
 struct TrainingBatch {
-  NetworkInput observations;
+  policy::NetworkInput observations;
   torch::Tensor actions;       // [B, T] int64
   torch::Tensor rewards;       // [B, T] float
   torch::Tensor discounts;     // [B, T] 0 after a terminal step, else 1
   torch::Tensor ends;          // [B, T] 1 where the episode ended (terminated or truncated)
   torch::Tensor mask;          // [B, T] 1 for real steps, 0 for padding after the end
-  RecurrentState initial_state;  // [B, L] stored at the first observation
+  policy::RecurrentState initial_state;  // [B, L] stored at the first observation
   torch::Tensor is_weights;    // [B] importance-sampling weights (eq. 9), max 1
   torch::Tensor starts_episode;  // [B] bool: o_0 is an episode's first observation; undefined: none
 };
@@ -55,7 +55,7 @@ struct UpdateResult {
 class R2d2Learner {
  public:
   // Applies the learning config's algorithm preset to both configs first.
-  R2d2Learner(ModelConfig model, LearningConfig learning);
+  R2d2Learner(policy::ModelConfig model, LearningConfig learning);
 
   UpdateResult Update(const TrainingBatch& batch);
 
@@ -63,13 +63,13 @@ class R2d2Learner {
   // TD errors [B, T], 0 where a step is not learned (LearnedSteps).
   torch::Tensor TdErrors(const TrainingBatch& batch);
 
-  QNetwork& online() { return online_; }
-  const QNetwork& online() const { return online_; }
-  const QNetwork& target() const { return target_; }
+  policy::QNetwork& online() { return online_; }
+  const policy::QNetwork& online() const { return online_; }
+  const policy::QNetwork& target() const { return target_; }
   // What a checkpoint is evaluated with: the averaged weights with
   // learning.policy_averaging > 0, else the online ones.
-  const QNetwork& policy() const { return averaged_ ? averaged_ : online_; }
-  const ModelConfig& model_config() const { return model_; }
+  const policy::QNetwork& policy() const { return averaged_ ? averaged_ : online_; }
+  const policy::ModelConfig& model_config() const { return model_; }
   const LearningConfig& learning_config() const { return learning_; }
   int64_t updates() const { return updates_; }
 
@@ -94,13 +94,13 @@ class R2d2Learner {
   };
   Forward Compute(const TrainingBatch& batch);
   // Online Q-values [T + 1, B, A] of the stacked observations.
-  torch::Tensor OnlineQ(const StackedInput& observations, const TrainingBatch& batch);
+  torch::Tensor OnlineQ(const policy::StackedInput& observations, const TrainingBatch& batch);
 
-  ModelConfig model_;
+  policy::ModelConfig model_;
   LearningConfig learning_;
-  QNetwork online_{nullptr};
-  QNetwork target_{nullptr};
-  QNetwork averaged_{nullptr};  // only with policy_averaging > 0
+  policy::QNetwork online_{nullptr};
+  policy::QNetwork target_{nullptr};
+  policy::QNetwork averaged_{nullptr};  // only with policy_averaging > 0
   std::unique_ptr<torch::optim::Adam> optimizer_;
   int64_t updates_ = 0;
 };

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "trackgym/common/status.h"
-#include "trackgym/learner/exploration.h"
-#include "trackgym/learner/q_network.h"
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/exploration.h"
+#include "trackgym/policy/q_network.h"
+#include "trackgym/policy/network_weights.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 struct ActResult {
   int action = 0;
@@ -41,4 +41,4 @@ class ActingPolicy {
   Exploration exploration_;
 };
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -1,23 +1,32 @@
 #pragma once
-// EpsilonSchedule: the exploration rate of one actor (ActorConfig's
-// epsilon_schedule). Ape-X: ε_i = base^(1 + alpha·i/(N−1)), fixed per actor
-// (a single actor gets base); linear: epsilon_start → epsilon_end over
-// epsilon_decay_steps of the actor's env steps; fixed: epsilon_start.
+// EpsilonSchedule: the exploration rate of one actor of N. Ape-X: ε_i =
+// base^(1 + alpha·i/(N−1)), fixed per actor (a single actor gets base);
+// linear: start → end over decay_steps of the actor's env steps; fixed:
+// start. The options come from the run's `actor` section
+// (actor::ActorConfig::epsilon_options). Immutable; thread-safe; O(1).
 
 #include <cstdint>
+#include <string>
 
-#include "trackgym/actor/actor_config.h"
+namespace trackgym::policy {
 
-namespace trackgym::actor {
+struct EpsilonScheduleOptions {
+  std::string kind = "apex";  // apex, linear or fixed
+  double apex_base = 0.4;
+  double apex_alpha = 7.0;
+  double start = 1.0;
+  double end = 0.05;
+  int64_t decay_steps = 50000;
+};
 
 class EpsilonSchedule {
  public:
-  EpsilonSchedule(const ActorConfig& config, int actor_index, int num_actors);
+  EpsilonSchedule(const EpsilonScheduleOptions& options, int actor_index, int num_actors);
   double Value(int64_t env_steps) const;
 
  private:
-  ActorConfig config_;
+  EpsilonScheduleOptions options_;
   double apex_epsilon_;
 };
 
-}  // namespace trackgym::actor
+}  // namespace trackgym::policy

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <random>
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 struct ExplorationOptions {
   int max_duration = 1;            // 1: plain ε-greedy
@@ -38,4 +38,4 @@ class Exploration {
   int remaining_ = 0;  // steps the held action still has after this one
 };
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 class PrecisionScope {
  public:
@@ -32,4 +32,4 @@ class PrecisionScope {
   bool enabled_;
 };
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

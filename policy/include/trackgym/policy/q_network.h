@@ -17,9 +17,9 @@
 
 #include <torch/torch.h>
 
-#include "trackgym/learner/learner_config.h"
+#include "trackgym/policy/model_config.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 struct RecurrentState {
   torch::Tensor h;  // [B, L]; undefined without LSTM
@@ -89,4 +89,4 @@ torch::Tensor DuelingAggregate(const torch::Tensor& value, const torch::Tensor& 
 // Every parameter copied from `from` into `to` (same architecture).
 void CopyParameters(const QNetwork& from, QNetwork& to);
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -1,18 +1,17 @@
 #pragma once
 // WeightsBlob: every parameter of a Q-network in one contiguous buffer (in
 // parameter order), what the learner broadcasts and actors load. float32
-// round trips bit-exact; float16 halves the size for broadcast.
-// Thread-safe for distinct networks. O(parameters).
+// round trips bit-exact; float16 halves the size for broadcast. Made and
+// loaded by network_weights.h; no LibTorch here, so code that only moves
+// blobs (the weights message) does not compile against it.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "trackgym/common/status.h"
 #include "trackgym/common/wire_enums.h"
-#include "trackgym/learner/q_network.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 struct WeightsBlob {
   std::string architecture;  // ArchitectureSignature of the network
@@ -22,14 +21,4 @@ struct WeightsBlob {
   std::vector<uint8_t> bytes;
 };
 
-// "qnet1-<count>-<crc32 of every parameter name and shape>": equal exactly
-// when two networks can exchange blobs.
-std::string ArchitectureSignature(const QNetwork& network);
-
-WeightsBlob ExportWeights(const QNetwork& network, BlobDtype dtype = BlobDtype::kFloat32);
-
-// kInvalidArgument for another architecture or a size mismatch, kDataLoss
-// for a checksum mismatch; the network is unchanged then.
-Status ImportWeights(const WeightsBlob& blob, QNetwork& network);
-
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy

@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
-#include "trackgym/learner/weights_blob.h"
+#include "trackgym/policy/weights_blob.h"
 
-namespace trackgym::learner {
+namespace trackgym::policy {
 
 // Stamps the message with `version`, `learner_step` and the system clock.
 msg::Weights ToWeightsMessage(WeightsBlob&& blob, uint64_t version, uint64_t learner_step);
@@ -17,4 +17,4 @@ WeightsBlob FromWeightsMessage(msg::Weights&& message);
 // Nanoseconds since the Unix epoch on the system clock (as in publish_time_ns).
 uint64_t SystemTimeNs();
 
-}  // namespace trackgym::learner
+}  // namespace trackgym::policy
