@@ -13,11 +13,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/run_directory_lock.h"
 #include "trackgym/launcher/experiment_report.h"
-#include "trackgym/actor/episode_runner.h"
+#include "trackgym/learner/load_policy.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -226,12 +227,13 @@ int ExperimentRunner::Evaluate(const GridRun& run) {
     const std::string checkpoint = MarkCheckpoint(run.dir, episodes);
     MarkEvaluation m;
     m.episodes = episodes;
-    std::unique_ptr<policy::ActingPolicy> policy;
-    if (Status s = LoadCheckpointPolicy(config, checkpoint, options.seed, &policy, &m.update); !s.ok()) {
+    learner::LoadedPolicy policy;
+    if (Status s = learner::LoadPolicy(checkpoint, actor::ActingModel(config), options.seed, &policy); !s.ok()) {
       std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
       return kFailed;
     }
-    m.result = EvaluatePolicy(EvaluationEnv(config), actor::ActingModel(config), policy.get(), options,
+    m.update = policy.updates;
+    m.result = EvaluatePolicy(EvaluationEnv(config), actor::ActingModel(config), policy.policy.get(), options,
                               [this] { return !stop_; });
     if (stop_) return kStopped;
     std::printf("[experiment] %s, seed %llu, %s at %lld episodes: success %.0f%%, reward %.1f\n",

@@ -5,8 +5,6 @@
 
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
-#include "trackgym/learner/r2d2_learner.h"
-#include "trackgym/policy/network_weights.h"
 #include "trackgym/sim/drone_env.h"
 #include "trackgym/sim/episode_recorder.h"
 
@@ -14,17 +12,6 @@ namespace trackgym::launcher {
 
 double EvaluationResult::mean_interception_steps() const {
   return successes() ? static_cast<double>(steps_in_successes) / successes() : std::numeric_limits<double>::quiet_NaN();
-}
-
-Status LoadCheckpointPolicy(const TrackGymConfig& config, const std::string& checkpoint, uint64_t seed,
-                            std::unique_ptr<policy::ActingPolicy>* policy, int64_t* updates) {
-  learner::R2d2Learner trained(config.model, config.learner);
-  if (Status s = trained.LoadCheckpoint(checkpoint); !s.ok()) return s;
-  auto loaded = std::make_unique<policy::ActingPolicy>(trained.model_config(), seed);
-  if (Status s = loaded->LoadWeights(policy::ExportWeights(trained.policy())); !s.ok()) return s;
-  if (updates != nullptr) *updates = trained.updates();
-  *policy = std::move(loaded);
-  return Status::Ok();
 }
 
 EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,

@@ -61,6 +61,7 @@
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/launcher/socket_buffer_check.h"
 #include "trackgym/policy/acting_policy.h"
+#include "trackgym/learner/load_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/replay/experience_log.h"
 
@@ -721,10 +722,9 @@ class EvalApp : public Application {
   }
 
   int run() override {
-    std::unique_ptr<policy::ActingPolicy> policy;
-    int64_t updates = 0;
+    learner::LoadedPolicy policy;
     const auto load = [&](const std::string& path) {
-      return LoadCheckpointPolicy(config_, path, options_.seed, &policy, &updates);
+      return learner::LoadPolicy(path, actor::ActingModel(config_), options_.seed, &policy);
     };
     // Of a directory, the newest checkpoint that loads: a damaged one is
     // skipped with a warning naming it.
@@ -749,11 +749,11 @@ class EvalApp : public Application {
     evaluation.epsilon = options_.epsilon;
     evaluation.record_dir = options_.record;
     evaluation.record_frames = options_.frames;
-    const EvaluationResult r = EvaluatePolicy(config_.env, actor::ActingModel(config_), policy.get(), evaluation,
+    const EvaluationResult r = EvaluatePolicy(config_.env, actor::ActingModel(config_), policy.policy.get(), evaluation,
                                               [this] { return !stop_.stopped(); });
     if (r.episodes == 0) return 1;
     std::printf("checkpoint %s (update %lld), %s scene, curriculum level %d, %d episodes, epsilon %.2f\n",
-                checkpoint_.c_str(), static_cast<long long>(updates), config_.env.scene.kind.c_str(),
+                checkpoint_.c_str(), static_cast<long long>(policy.updates), config_.env.scene.kind.c_str(),
                 config_.env.curriculum.level, r.episodes, options_.epsilon);
     std::printf("| algorithm | success %% | mean interception steps | mean reward |\n");
     std::printf("|---|---|---|---|\n");

@@ -1,4 +1,5 @@
-// R2d2Learner checkpoints: atomic directories with a MANIFEST written last.
+// R2d2Learner checkpoints: atomic directories with a MANIFEST written last;
+// the policy one holds (load_policy.h).
 #include <unistd.h>
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
+#include "trackgym/learner/load_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/policy/network_weights.h"
 
@@ -192,6 +194,23 @@ Status R2d2Learner::LoadCheckpoint(const std::string& path) {
   averaged_ = averaged;
   optimizer_ = std::move(optimizer);
   updates_ = state.counters.updates;
+  return Status::Ok();
+}
+
+Status LoadPolicy(const std::string& checkpoint, const policy::ModelConfig& model, uint64_t seed,
+                  LoadedPolicy* out) {
+  const fs::path dir(checkpoint);
+  auto acting = std::make_unique<policy::ActingPolicy>(model, seed);
+  CheckpointState state;
+  if (Status s = ReadCheckpointState(dir, acting->network(), model, &state); !s.ok()) return s;
+  const fs::path weights = fs::exists(dir / kAveraged) ? dir / kAveraged : dir / "online.pt";
+  try {
+    torch::load(acting->network(), weights.string());
+  } catch (const c10::Error& e) {
+    return Status::DataLoss(std::string("checkpoint ") + checkpoint + ": " + e.what_without_backtrace());
+  }
+  out->policy = std::move(acting);
+  out->updates = state.counters.updates;
   return Status::Ok();
 }
 

@@ -17,6 +17,7 @@
 #include "learner_batches.h"
 #include "small_disk.h"
 #include "trackgym/common/checkpoint_directory.h"
+#include "trackgym/learner/load_policy.h"
 #include "trackgym/learner/sequence_targets.h"
 #include "trackgym/policy/network_weights.h"
 
@@ -302,6 +303,45 @@ TEST_F(CheckpointTest, AnotherArchitectureIsRefused) {
   other.lstm_size = 16;
   R2d2Learner b(other, TinyLearning());
   EXPECT_EQ(b.LoadCheckpoint(Path("ckpt")).code(), StatusCode::kInvalidArgument);
+}
+
+TEST_F(CheckpointTest, LoadPolicyActsWithTheAveragedWeightsOrWithoutAveragingTheOnlineOnes) {
+  torch::manual_seed(8);
+  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 8);
+  LearningConfig averaging = TinyLearning();
+  averaging.policy_averaging = 0.3;
+  R2d2Learner averaged(TinyModel(), averaging);
+  R2d2Learner plain(TinyModel(), TinyLearning());
+  for (int i = 0; i < 3; ++i) {
+    averaged.Update(batch);
+    plain.Update(batch);
+  }
+  ASSERT_NE(policy::ExportWeights(averaged.policy()).bytes, policy::ExportWeights(averaged.online()).bytes);
+  ASSERT_TRUE(averaged.SaveCheckpoint(Path("averaged")).ok());
+  ASSERT_TRUE(plain.SaveCheckpoint(Path("plain")).ok());
+
+  LoadedPolicy loaded;
+  ASSERT_TRUE(LoadPolicy(Path("averaged"), TinyModel(), 1, &loaded).ok());
+  EXPECT_EQ(loaded.updates, 3);
+  EXPECT_EQ(policy::ExportWeights(loaded.policy->network()).bytes, policy::ExportWeights(averaged.policy()).bytes);
+  ASSERT_TRUE(LoadPolicy(Path("plain"), TinyModel(), 1, &loaded).ok());
+  EXPECT_EQ(policy::ExportWeights(loaded.policy->network()).bytes, policy::ExportWeights(plain.online()).bytes);
+}
+
+TEST_F(CheckpointTest, LoadPolicyRefusesAnotherNetworkAndABrokenCheckpoint) {
+  R2d2Learner learner(TinyModel(), TinyLearning());
+  ASSERT_TRUE(learner.SaveCheckpoint(Path("ckpt")).ok());
+  policy::ModelConfig other = TinyModel();
+  other.fc_size = 24;
+  LoadedPolicy loaded;
+  const Status refused = LoadPolicy(Path("ckpt"), other, 1, &loaded);
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(refused.message().find("fc 16"), std::string::npos) << refused.ToString();
+  EXPECT_NE(refused.message().find("fc 24"), std::string::npos) << refused.ToString();
+  EXPECT_EQ(loaded.policy, nullptr);
+  std::filesystem::resize_file(Path("ckpt/online.pt"), 100);
+  EXPECT_EQ(LoadPolicy(Path("ckpt"), TinyModel(), 1, &loaded).code(), StatusCode::kDataLoss);
+  EXPECT_EQ(loaded.policy, nullptr);
 }
 
 TEST_F(CheckpointTest, WeightsAloneTransferToANewRun) {

@@ -47,13 +47,6 @@ struct EvaluationResult {
   double mean_return() const { return episodes ? total_return / episodes : 0.0; }
 };
 
-// The greedy policy of the learner checkpoint at `checkpoint` for `config`'s
-// network: its averaged weights when config.learner.policy_averaging > 0,
-// else its online ones. `updates` (optional): the checkpoint's update count.
-// Errors of R2d2Learner::LoadCheckpoint.
-Status LoadCheckpointPolicy(const TrackGymConfig& config, const std::string& checkpoint, uint64_t seed,
-                            std::unique_ptr<policy::ActingPolicy>* policy, int64_t* updates = nullptr);
-
 // Plays up to options.episodes episodes with `policy`; stops early (between
 // steps; the unfinished episode is not counted) once keep_going() is false.
 EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
