@@ -29,7 +29,7 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::
                        1.0 / env_config.actions.control_period_s, 4, true, options.record_frames);
       recorder->Add(obs, sim::EpisodeRecorder::StartCaption(env.Measure()), 0);
     }
-    history.Reset(encoder.Encode(obs));
+    history.Reset(encoder.Quantize(obs));
     policy::RecurrentState state = policy->InitialState();
     sim::StepResult step;
     do {
@@ -37,7 +37,7 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::
       policy::ActResult act = policy->Act(history.Input(), state, options.epsilon);
       step = env.Step(act.action);
       if (recorder) recorder->Add(step.observation, sim::EpisodeRecorder::StepCaption(step, act.action), step.info.step);
-      history.Push(encoder.Encode(step.observation));
+      history.Push(encoder.Quantize(step.observation));
       state = act.state;
     } while (!step.terminated && !step.truncated);
     ++result.episodes;

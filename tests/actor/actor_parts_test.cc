@@ -90,6 +90,20 @@ TEST(ObservationEncoderTest, DepthIsQuantizedOverMaxDepthAndClipped) {
   EXPECT_EQ(e.rgb, o.camera.rgb);
 }
 
+TEST(ObservationEncoderTest, QuantizeGivesWhatEncodeGivesWithoutTheWireFrames) {
+  const sim::Observation o = RandomObservation(6, 8, 3);
+  const ObservationEncoder encoder(100.0, true, 1);
+  const EncodedObservation encoded = encoder.Encode(o), quantized = encoder.Quantize(o);
+  EXPECT_EQ(quantized.depth, encoded.depth);
+  EXPECT_EQ(quantized.rgb, encoded.rgb);
+  EXPECT_EQ(quantized.vector, encoded.vector);
+  EXPECT_EQ(quantized.height, 6);
+  EXPECT_EQ(quantized.width, 8);
+  EXPECT_TRUE(quantized.depth_frame.data().empty());
+  EXPECT_TRUE(quantized.rgb_frame.data().empty());
+  EXPECT_FALSE(encoded.depth_frame.data().empty());
+}
+
 TEST(ActorLearnerParityTest, ActorInputEqualsLearnerInputForTheSameSteps) {
   const policy::ModelConfig model = SmallModel();
   const ObservationEncoder encoder(100.0, true, 1);

@@ -26,7 +26,11 @@ struct EncodedObservation {
 class ObservationEncoder {
  public:
   ObservationEncoder(double max_depth, bool use_rgb, int zstd_level);
+  // Quantized and encoded for the wire.
   EncodedObservation Encode(const sim::Observation& observation) const;
+  // Quantized only (depth_frame and rgb_frame empty): what acting needs
+  // when nothing is sent, e.g. evaluation.
+  EncodedObservation Quantize(const sim::Observation& observation) const;
 
  private:
   double max_depth_;
