@@ -1,6 +1,6 @@
 # actor/: what an actor process adds to the simulator (sim/) and the policy
 # (policy/): observation encoding, frame stacks for acting, cutting episodes
-# into sequences, trackgym-actor.
+# into sequences, ActorService and trackgym-actor.
 
 # The actor's config alone, without LibTorch.
 add_library(trackgym_actor_config STATIC src/actor_config.cc)
@@ -19,7 +19,12 @@ target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_policy trackgym_config)
 trackgym_strict_warnings(trackgym_actor)
 
+# The actor process's service, over an ActorLink (DDS or a test's).
+add_library(trackgym_actor_service STATIC src/actor_service.cc src/dds_actor_link.cc)
+target_link_libraries(trackgym_actor_service PUBLIC trackgym_actor)
+trackgym_strict_warnings(trackgym_actor_service)
+
 add_executable(trackgym-actor tools/trackgym_actor_main.cc)
-target_link_libraries(trackgym-actor PRIVATE trackgym_actor trackgym_config CLI11::CLI11)
+target_link_libraries(trackgym-actor PRIVATE trackgym_actor_service CLI11::CLI11)
 trackgym_strict_warnings(trackgym-actor)
 install(TARGETS trackgym-actor RUNTIME DESTINATION bin)

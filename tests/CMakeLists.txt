@@ -118,8 +118,9 @@ trackgym_strict_warnings(experience_publisher_tests)
 gtest_discover_tests(experience_publisher_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # Actor pieces: sequences, exploration, actor/learner input parity (no DDS).
-add_executable(actor_tests actor/actor_parts_test.cc actor/episode_runner_test.cc actor/sequence_builder_test.cc)
-target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor trackgym_learning GTest::gtest_main)
+add_executable(actor_tests actor/actor_parts_test.cc actor/actor_service_test.cc actor/episode_runner_test.cc
+  actor/sequence_builder_test.cc)
+target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor_service trackgym_learning GTest::gtest_main)
 trackgym_strict_warnings(actor_tests)
 gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 

@@ -171,7 +171,9 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
     return now.count("actor-0") && now.at("actor-0") != killed && latest.count("actor-0") &&
            static_cast<pid_t>(latest.at("actor-0").pid()) == now.at("actor-0") &&
            counter("actor-0", "env_steps") > 0 && counter("learner", "updates") > updates_at_kill + 5;
-  }, 90s)) << ReadTextFile(tmp.path() + "/train.out");
+  }, 90s)) << ReadTextFile(tmp.path() + "/train.out") << "\n--- logs/actor-0.log (both processes) ---\n"
+           << ReadTextFile(run + "/logs/actor-0.log") << "\n--- logs/replay.log ---\n"
+           << ReadTextFile(run + "/logs/replay.log");
   const auto all = ReadProcesses(run + "/processes");
 
   // Ctrl-C twice (an impatient user): the stop hurries but stays orderly,
