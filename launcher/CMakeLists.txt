@@ -7,20 +7,26 @@ find_program(FAST_DISCOVERY_SERVER_PATH fast-discovery-server REQUIRED)
 add_library(trackgym_launcher STATIC
   src/actor_slots.cc
   src/checkpoint_evaluator.cc
+  src/checkpoint_paths.cc
   src/cluster_progress.cc
   src/crash_loop_detector.cc
+  src/duration.cc
+  src/eval_command.cc
   src/experiment_report.cc
   src/experiment_runner.cc
   src/experiment_spec.cc
+  src/joined_actors.cc
   src/learning_curves.cc
   src/lobby_client.cc
   src/lobby_server.cc
   src/policy_evaluation.cc
   src/process_supervisor.cc
   src/shm_janitor.cc
-  src/socket_buffer_check.cc)
+  src/socket_buffer_check.cc
+  src/train_cluster.cc
+  src/train_run.cc)
 target_include_directories(trackgym_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(trackgym_launcher PUBLIC trackgym_transport trackgym_actor trackgym_learning trackgym_sim_video trackgym_config ${OpenCV_LIBS})
+target_link_libraries(trackgym_launcher PUBLIC trackgym_transport trackgym_actor trackgym_learning trackgym_sim_video trackgym_config trackgym_replay ${OpenCV_LIBS})
 trackgym_strict_warnings(trackgym_launcher)
 
 add_executable(trackgym tools/trackgym_main.cc)

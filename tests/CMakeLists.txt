@@ -127,7 +127,8 @@ gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROP
 # The launcher's parts (processes, plots, shared-memory cleanup, checkpoint
 # evaluation; no DDS).
 add_executable(launcher_tests launcher/launcher_parts_test.cc launcher/checkpoint_evaluator_test.cc
-  launcher/actor_slots_test.cc launcher/socket_buffer_check_test.cc)
+  launcher/actor_slots_test.cc launcher/socket_buffer_check_test.cc launcher/train_run_test.cc
+  launcher/eval_command_test.cc)
 target_link_libraries(launcher_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
 trackgym_strict_warnings(launcher_tests)
 gtest_discover_tests(launcher_tests TEST_PREFIX "launcher." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

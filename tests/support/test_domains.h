@@ -35,4 +35,5 @@ inline constexpr int kFlowWindow = 188;
 inline constexpr int kFlowNewServer = 189;
 inline constexpr int kFlowNoServer = 190;
 inline constexpr int kReaderIntoTraffic = 191;
+inline constexpr int kTrainCluster = 192;
 }  // namespace trackgym::testing::domains
