@@ -16,9 +16,10 @@ add_library(trackgym_sim STATIC
   src/reward.cc
   src/scene.cc
   src/scripted_pursuit.cc
-  src/target_drone.cc)
+  src/target_drone.cc
+  src/vector_env.cc)
 target_include_directories(trackgym_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_sim PUBLIC trackgym_core Eigen3::Eigen PkgConfig::ODE PkgConfig::OSMESA)
+target_link_libraries(trackgym_sim PUBLIC trackgym_core Eigen3::Eigen PkgConfig::ODE PkgConfig::OSMESA Threads::Threads)
 trackgym_strict_warnings(trackgym_sim)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)

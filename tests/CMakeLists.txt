@@ -53,7 +53,8 @@ add_executable(sim_tests
   sim/env_test.cc
   sim/flight_test.cc
   sim/reward_test.cc
-  sim/scene_test.cc)
+  sim/scene_test.cc
+  sim/vector_env_test.cc)
 target_link_libraries(sim_tests PRIVATE trackgym_test_fixture trackgym_sim GTest::gtest_main)
 trackgym_strict_warnings(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -167,3 +168,16 @@ target_link_libraries(netns_tests PRIVATE trackgym_test_support GTest::gtest_mai
 add_dependencies(netns_tests trackgym-replay trackgym-learner trackgym-actor trackgym)
 trackgym_strict_warnings(netns_tests)
 gtest_discover_tests(netns_tests TEST_PREFIX "netns." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The Python package (python/): pytest with Debian's python3, from the build tree.
+if(TARGET _trackgym)
+  foreach(suite drone_env vector_env examples policy)
+    add_test(NAME python.${suite}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${TRACKGYM_PYTHON_DIR};TRACKGYM_SOURCE_DIR=${PROJECT_SOURCE_DIR};TRACKGYM_BIN=$<TARGET_FILE:trackgym>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+  # It trains a real cluster, whose shared-memory files the cluster tests would see.
+  set_tests_properties(python.policy PROPERTIES RESOURCE_LOCK dev_shm)
+endif()

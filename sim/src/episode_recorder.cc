@@ -22,20 +22,20 @@ EpisodeRecorder::EpisodeRecorder(std::string dir, double max_depth, double frame
   if (ec) throw std::runtime_error("cannot create " + dir_ + ": " + ec.message());
 }
 
-cv::Mat EpisodeRecorder::Compose(const Observation& obs, const std::string& caption) const {
+cv::Mat SideBySideView(const Observation& obs, const std::string& caption, double max_depth, int scale) {
   const int w = obs.camera.width, h = obs.camera.height;
   cv::Mat rgb(h, w, CV_8UC3, const_cast<uint8_t*>(obs.camera.rgb.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   cv::Mat depth(h, w, CV_32F, const_cast<float*>(obs.camera.depth.data()));
   cv::Mat depth8;
-  depth.convertTo(depth8, CV_8U, -255.0 / max_depth_, 255.0);
+  depth.convertTo(depth8, CV_8U, -255.0 / max_depth, 255.0);
   cv::Mat depth_color;
   cv::applyColorMap(depth8, depth_color, cv::COLORMAP_INFERNO);
   cv::Mat both;
   cv::hconcat(bgr, depth_color, both);
   cv::Mat big;
-  cv::resize(both, big, cv::Size(), scale_, scale_, cv::INTER_NEAREST);
+  cv::resize(both, big, cv::Size(), scale, scale, cv::INTER_NEAREST);
   cv::Mat canvas(big.rows + 28, big.cols, CV_8UC3, cv::Scalar(20, 20, 20));
   big.copyTo(canvas(cv::Rect(0, 0, big.cols, big.rows)));
   cv::putText(canvas, caption, cv::Point(6, big.rows + 19), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(235, 235, 235),
@@ -44,7 +44,7 @@ cv::Mat EpisodeRecorder::Compose(const Observation& obs, const std::string& capt
 }
 
 void EpisodeRecorder::Add(const Observation& observation, const std::string& caption, int step) {
-  const cv::Mat image = Compose(observation, caption);
+  const cv::Mat image = SideBySideView(observation, caption, max_depth_, scale_);
   if (frames_) cv::imwrite(dir_ + "/frame_" + std::to_string(1000 + step).substr(1) + ".png", image);
   if (video_) {
     if (!writer_.isOpened()) {

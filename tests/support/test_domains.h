@@ -36,4 +36,6 @@ inline constexpr int kFlowNewServer = 189;
 inline constexpr int kFlowNoServer = 190;
 inline constexpr int kReaderIntoTraffic = 191;
 inline constexpr int kTrainCluster = 192;
+// python/tests/test_policy.py trains on this one (it cannot include this header).
+inline constexpr int kPythonPolicy = 193;
 }  // namespace trackgym::testing::domains

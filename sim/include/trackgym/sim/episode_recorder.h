@@ -11,6 +11,11 @@
 
 namespace trackgym::sim {
 
+// What a person looks at: RGB on the left, depth (near = bright, inferno
+// colours, max_depth dark) on the right, upscaled `scale` times with nearest
+// neighbours, and a 28-pixel caption strip below. BGR, as OpenCV writes it.
+cv::Mat SideBySideView(const Observation& observation, const std::string& caption, double max_depth, int scale);
+
 class EpisodeRecorder {
  public:
   // Creates `dir`; throws std::runtime_error if it cannot.
@@ -24,8 +29,6 @@ class EpisodeRecorder {
   static std::string StepCaption(const StepResult& result, int action);
 
  private:
-  cv::Mat Compose(const Observation& observation, const std::string& caption) const;
-
   std::string dir_;
   double max_depth_;
   double frames_per_s_;
