@@ -52,6 +52,17 @@ add_subdirectory(learner)
 add_subdirectory(replay_server)
 add_subdirectory(configs)
 add_subdirectory(launcher)
+# find_package(TrackGym): TrackGym::core and TrackGym::sim (the environment).
+include(CMakePackageConfigHelpers)
+install(EXPORT TrackGymTargets NAMESPACE TrackGym:: DESTINATION lib/cmake/TrackGym)
+set(TRACKGYM_DATA_INSTALL_DIR share/trackgym)
+configure_package_config_file(cmake/TrackGymConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/TrackGymConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/TrackGym PATH_VARS TRACKGYM_DATA_INSTALL_DIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TrackGymConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/TrackGymConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/TrackGymConfigVersion.cmake
+        DESTINATION lib/cmake/TrackGym)
+
 option(TRACKGYM_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 if(TRACKGYM_BUILD_PYTHON)
   add_subdirectory(python)
@@ -69,3 +80,15 @@ if(TRACKGYM_BUILD_TESTS)
     add_subdirectory(fuzz)  # its seed writer uses the tests' message generators
   endif()
 endif()
+
+# cpack -G DEB (in the build directory): a Debian package of what `cmake --install`
+# installs, its dependencies computed from the shared libraries it links (dpkg-shlibdeps).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME trackgym)
+set(CPACK_PACKAGE_CONTACT "TrackGym developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "drone interception by deep RL: simulator, DDS actor-learner cluster, Python module")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-numpy")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)

@@ -9,6 +9,7 @@ add_library(trackgym_core STATIC
   core/src/config_error.cc
   core/src/config_loader.cc
   core/src/durable_file.cc
+  core/src/executable_dir.cc
   core/src/host_port.cc
   core/src/logging_config.cc
   core/src/memory_reuse.cc
@@ -18,9 +19,12 @@ add_library(trackgym_core STATIC
   core/src/transport_config.cc
   core/src/wire_enums.cc
   core/src/yaml_archive.cc)
-target_include_directories(trackgym_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_include_directories(trackgym_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
+                                                 $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads PRIVATE ZLIB::ZLIB)
-set_target_properties(trackgym_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(trackgym_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+install(TARGETS trackgym_core EXPORT TrackGymTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY core/include/ DESTINATION include)
 trackgym_strict_warnings(trackgym_core)
 
 # trackgym_transport: the DDS participant, typed writers and readers, topics,

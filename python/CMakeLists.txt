@@ -22,3 +22,7 @@ add_custom_target(trackgym_python ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${TRACKGYM_PY_SOURCES} ${TRACKGYM_PYTHON_DIR}/trackgym/
   DEPENDS _trackgym
   COMMENT "assembling the trackgym Python package in ${TRACKGYM_PYTHON_DIR}")
+
+# Installed where Debian's python3 looks (PYTHONPATH=<prefix>/lib/python3/dist-packages elsewhere).
+install(TARGETS _trackgym LIBRARY DESTINATION lib/python3/dist-packages/trackgym)
+install(FILES ${TRACKGYM_PY_SOURCES} DESTINATION lib/python3/dist-packages/trackgym)

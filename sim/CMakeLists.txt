@@ -18,9 +18,14 @@ add_library(trackgym_sim STATIC
   src/scripted_pursuit.cc
   src/target_drone.cc
   src/vector_env.cc)
-target_include_directories(trackgym_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_sim PUBLIC trackgym_core Eigen3::Eigen PkgConfig::ODE PkgConfig::OSMESA Threads::Threads)
 trackgym_strict_warnings(trackgym_sim)
+# TrackGym::sim for find_package(TrackGym) users (cmake/TrackGymConfig.cmake.in).
+set_target_properties(trackgym_sim PROPERTIES EXPORT_NAME sim)
+install(TARGETS trackgym_sim EXPORT TrackGymTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(trackgym_sim_video STATIC src/episode_recorder.cc)

@@ -181,3 +181,9 @@ if(TARGET _trackgym)
   # It trains a real cluster, whose shared-memory files the cluster tests would see.
   set_tests_properties(python.policy PROPERTIES RESOURCE_LOCK dev_shm)
 endif()
+
+# The installed package, used from outside the tree (needs the whole build).
+add_test(NAME install.FromOutsideTheTree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 "$<$<TARGET_EXISTS:_trackgym>:${Python_EXECUTABLE}>")
+set_tests_properties(install.FromOutsideTheTree PROPERTIES TIMEOUT 600)

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/checkpoint_directory.h"
-#include "trackgym/common/config_error.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/config/preset_path.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/launcher/policy_evaluation.h"
 #include "trackgym/learner/load_policy.h"
@@ -16,16 +15,6 @@
 namespace trackgym::launcher {
 
 namespace {
-
-// A scene name of --env is the preset of that name in configs/; a path to a
-// YAML file is that file.
-std::string EnvPresetPath(const std::string& env) {
-  const std::string path = env.size() > 5 && env.compare(env.size() - 5, 5, ".yaml") == 0 ? env : "configs/" + env + ".yaml";
-  if (!std::filesystem::exists(path)) {
-    throw ConfigError("--env", env, "no preset " + path + " (a name of configs/, from the source directory, or a file)");
-  }
-  return path;
-}
 
 // The preset's task — scene, target, curriculum, time limit, geofence, start
 // and the level its checkpoints are judged on — flown by the run's agent:
@@ -48,7 +37,7 @@ EvalCommand::EvalCommand(const EvalOptions& options)
   config_ = LoadConfig<TrackGymConfig>(
       options.config_path.empty() ? FindRunConfig(checkpoint_) : options.config_path, options.overrides);
   if (!options.env.empty()) {
-    UseTaskOf(LoadConfig<TrackGymConfig>(EnvPresetPath(options.env), options.overrides), &config_);
+    UseTaskOf(LoadConfig<TrackGymConfig>(ResolvePreset(options.env, "--env"), options.overrides), &config_);
   }
   config_.env = EvaluationEnv(config_);
   if (options.level >= 0) config_.env.curriculum.level = std::min(options.level, config_.env.curriculum.max_level);

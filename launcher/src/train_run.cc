@@ -11,6 +11,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/security_files.h"
+#include "trackgym/config/preset_path.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/replay/experience_log.h"
@@ -67,7 +68,7 @@ TrainRun PrepareTrainRun(const TrainOptions& options) {
     if (fs::exists(run.dir + "/config.yaml")) {
       throw std::runtime_error(run.dir + " already holds a run; continue it with --resume " + run.dir);
     }
-    run.config = LoadConfig<TrackGymConfig>(options.config_path, CommandLineOverrides(options));
+    run.config = LoadConfig<TrackGymConfig>(ResolvePreset(options.config_path, "--config"), CommandLineOverrides(options));
     if (!run.config.training.init_from.empty()) {
       // Refused here, before anything starts, rather than by the learner later.
       learner::R2d2Learner probe(run.config.model, run.config.learner);

@@ -30,6 +30,7 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_error.h"
+#include "trackgym/common/executable_dir.h"
 #include "trackgym/common/logging_config.h"
 #include "trackgym/common/security_files.h"
 #include "trackgym/launcher/eval_command.h"
@@ -46,9 +47,8 @@ namespace fs = std::filesystem;
 
 // Next to this executable when installed, else where the build put it.
 std::string ToolPath(const std::string& name, const char* build_path) {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec && fs::exists(self.parent_path() / name)) return (self.parent_path() / name).string();
+  const fs::path dir = trackgym::ExecutableDir();
+  if (!dir.empty() && fs::exists(dir / name)) return (dir / name).string();
   return build_path;
 }
 
@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
   TrainOptions train;
   CLI::App* train_cmd = cli.add_subcommand("train", "run a local training cluster: replay server, learner, actors");
   // A later --config / --duration / --run-dir wins, so wrappers (deploy/run.sh) can set defaults.
-  train_cmd->add_option("--config", train.config_path, "run config YAML")
+  train_cmd->add_option("--config", train.config_path,
+                        "run config: a preset name (basic, complex, complex_indoor) or a YAML file")
       ->capture_default_str()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   train_cmd->add_option("--set", train.overrides, "override a config key, e.g. --set learner.learning_rate=3e-4");

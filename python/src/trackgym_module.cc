@@ -23,6 +23,7 @@
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/config/preset_path.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/learner/load_policy.h"
@@ -43,7 +44,7 @@ using sim::Observation;
 // The env section of a preset file (its `base:` chain resolved) or of the
 // defaults, with "key=value" overrides of the whole-run config.
 EnvConfig LoadEnvConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  return LoadConfigOrDefaults<TrackGymConfig>(path, overrides).env;
+  return LoadConfigOrDefaults<TrackGymConfig>(path.empty() ? "" : ResolvePreset(path, "config"), overrides).env;
 }
 
 // numpy views of one observation that keep it alive.
@@ -270,8 +271,8 @@ class PyPolicy {
   PyPolicy(const std::string& checkpoint, const std::string& config, const std::vector<std::string>& overrides,
            uint64_t seed)
       : checkpoint_(launcher::ResolveCheckpoint(checkpoint)),
-        config_(LoadConfig<TrackGymConfig>(config.empty() ? launcher::FindRunConfig(checkpoint_) : config,
-                                           overrides)),
+        config_(LoadConfig<TrackGymConfig>(
+            config.empty() ? launcher::FindRunConfig(checkpoint_) : ResolvePreset(config, "config"), overrides)),
         model_(actor::ActingModel(config_)),
         encoder_(config_.env.camera.max_depth, model_.use_rgb, 1) {
     if (Status s = learner::LoadPolicy(checkpoint_, model_, seed, &loaded_); !s.ok()) {

@@ -14,6 +14,7 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/config/preset_path.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/sim/drone_env.h"
 #include "trackgym/sim/episode_recorder.h"
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
   CLI::App cli("Run TrackGym environment episodes with a random or scripted policy");
   // A later occurrence wins, so wrappers (deploy/run.sh) can set defaults.
   cli.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  cli.add_option("--config", o.config_path, "run config YAML (default: built-in defaults)");
+  cli.add_option("--config", o.config_path, "run config: a preset name (basic, complex, complex_indoor) or a YAML file (default: built-in defaults)");
   cli.add_option("--set", o.overrides, "override a config key: --set env.scene.kind=complex")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cli.add_option("--policy", o.policy)->check(CLI::IsMember({"scripted", "random", "forward"}));
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
   cli.add_option("--scale", o.scale, "image upscaling in outputs")->check(CLI::Range(1, 16));
   CLI11_PARSE(cli, argc, argv);
   return trackgym::RunMain("trackgym-sim", [&] {
-    auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(o.config_path, o.overrides);
+    auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(
+        o.config_path.empty() ? "" : trackgym::ResolvePreset(o.config_path, "--config"), o.overrides);
     if (level >= 0) config.env.curriculum.level = std::min(level, config.env.curriculum.max_level);
     trackgym::InitLogging(config.logging, "trackgym-sim");
     trackgym::sim::SimApp app(config, o);

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "trackgym/common/executable_dir.h"
 #include "trackgym/common/fast_dds_log.h"
 #include "trackgym/common/host_port.h"
 
@@ -24,12 +25,6 @@ namespace rtps = eprosima::fastrtps::rtps;
 namespace {
 
 constexpr const char* kProfilesName = "trackgym_profiles.xml";
-
-std::filesystem::path ExecutableDir() {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : exe.parent_path();
-}
 
 // Discovery server "host:port" from the config or $ROS_DISCOVERY_SERVER.
 std::string DiscoveryServerSetting(const TransportConfig& config) {

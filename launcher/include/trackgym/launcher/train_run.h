@@ -31,7 +31,7 @@
 namespace trackgym::launcher {
 
 struct TrainOptions {
-  std::string config_path = "configs/basic.yaml";
+  std::string config_path = "basic";  // a preset name (ResolvePreset) or a file
   std::vector<std::string> overrides;
   std::optional<int> actors;  // default: one per core (the rate limiter keeps them from starving the learner)
   std::string duration = "60m";
