@@ -5,6 +5,14 @@
 
 namespace trackgym {
 
+void TrackGymConfig::DeriveDefaults() {
+  const policy::ModelConfig defaults;
+  if (model.width == defaults.width && model.height == defaults.height) {
+    model.width = env.camera.width;
+    model.height = env.camera.height;
+  }
+}
+
 void TrackGymConfig::Validate() const {
   ValidateSection("transport", transport);
   ValidateSection("logging", logging);

@@ -207,11 +207,27 @@ TEST_F(ConfigTest, ARunIdThatWouldMatchOtherRunsIsRefused) {
 }
 
 TEST_F(ConfigTest, TheNetworkMustFitTheEnvironment) {
-  const ConfigError e = LoadError("env:\n  camera: {width: 256, height: 90}\n");
+  const ConfigError e = LoadError("env:\n  camera: {width: 256, height: 90}\nmodel: {width: 200}\n");
   EXPECT_EQ(e.key(), "model.height");
   EXPECT_NO_THROW(LoadConfig<TrackGymConfig>(
       Write("env:\n  camera: {width: 256, height: 90}\nmodel: {width: 256, height: 90}\n")));
   EXPECT_EQ(LoadError("learner:\n  algorithm: rainbow\n").key(), "learner.algorithm");
+}
+
+TEST_F(ConfigTest, TheNetworksInputFollowsTheCameraUnlessItsSizeIsSet) {
+  const auto followed = LoadConfig<TrackGymConfig>(Write("{}\n"), {"env.camera.width=256", "env.camera.height=90"});
+  EXPECT_EQ(followed.model.width, 256);
+  EXPECT_EQ(followed.model.height, 90);
+  const auto from_file = LoadConfig<TrackGymConfig>(Write("env:\n  camera: {width: 64, height: 48}\n"));
+  EXPECT_EQ(from_file.model.width, 64);
+  EXPECT_EQ(from_file.model.height, 48);
+  // A size set to something else is the user's statement, and must fit.
+  try {
+    LoadConfig<TrackGymConfig>(Write("{}\n"), {"env.camera.width=256", "model.width=200"});
+    ADD_FAILURE() << "a network of another width than the camera";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "model.width");
+  }
 }
 
 TEST_F(ConfigTest, EvaluationLevelIsTheLevelPoliciesAreEvaluatedAt) {

@@ -35,6 +35,9 @@ struct TrackGymConfig {
     a->Visit("actor", &actor);
     a->Visit("training", &training);
   }
+  // The network's input size follows env.camera while model.width and
+  // model.height are at their defaults (set them only to state the same size).
+  void DeriveDefaults();
   // Each section's Validate(), then that the network fits the environment.
   void Validate() const;
 };

@@ -3,8 +3,8 @@
 //
 //   auto cfg = LoadConfig<TrackGymConfig>("configs/basic.yaml", {"transport.domain_id=7"});
 //
-// Order: defaults, then the file, then each override in turn, then
-// Validate(). Any problem throws ConfigError naming key, value and source
+// Order: defaults, then the file, then each override in turn, then the
+// struct's DeriveDefaults() if it has one, then Validate(). Any problem throws ConfigError naming key, value and source
 // (the file, or the override as typed). Call from main / construction only.
 //
 // A file may start from another: a top-level `base: other.yaml` (relative
@@ -47,10 +47,22 @@ void ApplyOverrides(const std::vector<std::string>& overrides, T* config) {
   }
 }
 
-// Applies `overrides` to `config`, then Validate(), whose errors name `source`.
+// A config may derive some values from others once everything is applied
+// (a member `void DeriveDefaults()`, e.g. the network's input size from the
+// camera's); others have nothing to derive.
+template <typename T>
+auto DeriveDefaults(T* config, int) -> decltype(config->DeriveDefaults(), void()) {
+  config->DeriveDefaults();
+}
+template <typename T>
+void DeriveDefaults(T*, long) {}
+
+// Applies `overrides` to `config`, derives defaults, then Validate(), whose
+// errors name `source`.
 template <typename T>
 T OverriddenAndValidated(T config, const std::string& source, const std::vector<std::string>& overrides) {
   ApplyOverrides(overrides, &config);
+  DeriveDefaults(&config, 0);
   try {
     config.Validate();
   } catch (const ConfigError& e) {
