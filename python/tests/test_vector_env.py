@@ -50,3 +50,5 @@ def test_bad_actions_are_value_errors():
         vec.step([0, 6])
     with pytest.raises(ValueError, match="2 ints"):
         vec.step([0, 1, 2])
+    with pytest.raises(ValueError, match="ints"):
+        vec.step([0.0, 1.5])
