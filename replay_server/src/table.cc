@@ -69,21 +69,44 @@ Table::Table(const TableConfig& config)
   config_.Validate();
 }
 
-std::vector<Table::FrameKey> Table::StoreFrames(const msg::Sequence& s, std::vector<msg::Frame>&& frames,
-                                               uint8_t stream, uint64_t* new_bytes) {
-  std::vector<FrameKey> keys;
-  const int64_t first = static_cast<int64_t>(s.first_step()) - static_cast<int64_t>(s.history_frames());
+Table::FrameKey Table::KeyOf(const msg::Sequence& meta, uint8_t stream, size_t position) {
+  const int64_t first = static_cast<int64_t>(meta.first_step()) - static_cast<int64_t>(meta.history_frames());
+  return FrameKey{meta.actor_id(), meta.episode_id(), first + static_cast<int64_t>(position), stream};
+}
+
+std::vector<Table::SharedFrame> Table::StoreFramesLocked(const msg::Sequence& meta, std::vector<msg::Frame>&& frames,
+                                                         uint8_t stream, uint64_t* new_bytes) {
+  std::vector<SharedFrame> stored;
+  stored.reserve(frames.size());
   for (size_t p = 0; p < frames.size(); ++p) {
-    const FrameKey key{s.actor_id(), s.episode_id(), first + static_cast<int64_t>(p), stream};
-    auto [it, fresh] = frames_.try_emplace(key);
+    auto [it, fresh] = frames_.try_emplace(KeyOf(meta, stream, p));
     if (fresh) {
-      it->second.frame = CompressForStorage(std::move(frames[p]));
-      *new_bytes += it->second.frame.data().size() + 32;
+      it->second.frame = std::make_shared<const msg::Frame>(CompressForStorage(std::move(frames[p])));
+      *new_bytes += it->second.frame->data().size() + 32;
     }
     ++it->second.refs;
-    keys.push_back(key);
+    stored.push_back(it->second.frame);
   }
-  return keys;
+  return stored;
+}
+
+void Table::ReleaseFramesLocked(const msg::Sequence& meta, size_t count, uint8_t stream) {
+  for (size_t p = 0; p < count; ++p) {
+    auto frame = frames_.find(KeyOf(meta, stream, p));
+    if (--frame->second.refs == 0) {
+      stats_.bytes -= frame->second.frame->data().size() + 32;
+      frames_.erase(frame);
+    }
+  }
+}
+
+msg::Sequence Table::SharedSequence::Copy() const {
+  msg::Sequence s = *meta;
+  s.depth_frames().reserve(depth.size());
+  for (const SharedFrame& f : depth) s.depth_frames().push_back(*f);
+  s.rgb_frames().reserve(rgb.size());
+  for (const SharedFrame& f : rgb) s.rgb_frames().push_back(*f);
+  return s;
 }
 
 double Table::ClampPriorityLocked(double priority) {
@@ -97,15 +120,16 @@ double Table::ClampPriorityLocked(double priority) {
 uint64_t Table::InsertLocked(msg::Sequence&& sequence, double priority, uint64_t key) {
   Item item;
   uint64_t frame_bytes = 0;
-  item.depth = StoreFrames(sequence, std::move(sequence.depth_frames()), 0, &frame_bytes);
-  item.rgb = StoreFrames(sequence, std::move(sequence.rgb_frames()), 1, &frame_bytes);
-  item.meta = std::move(sequence);
-  item.meta.depth_frames().clear();
-  item.meta.rgb_frames().clear();
+  item.contents.depth = StoreFramesLocked(sequence, std::move(sequence.depth_frames()), 0, &frame_bytes);
+  item.contents.rgb = StoreFramesLocked(sequence, std::move(sequence.rgb_frames()), 1, &frame_bytes);
+  sequence.depth_frames().clear();
+  sequence.rgb_frames().clear();
+  auto meta = std::make_shared<const msg::Sequence>(std::move(sequence));
   item.priority = ClampPriorityLocked(priority);
-  item.bytes = MetaBytes(item.meta);
+  item.bytes = MetaBytes(*meta);
   stats_.bytes += item.bytes + frame_bytes;
-  stats_.steps += sequence.num_steps();
+  stats_.steps += meta->num_steps();
+  item.contents.meta = std::move(meta);
   sampler_->Insert(key, item.priority);
   remover_.Insert(key);
   max_priority_ = std::max(max_priority_, item.priority);
@@ -117,17 +141,11 @@ uint64_t Table::InsertLocked(msg::Sequence&& sequence, double priority, uint64_t
 void Table::DeleteLocked(uint64_t key) {
   auto it = items_.find(key);
   if (it == items_.end()) return;
-  for (const auto* keys : {&it->second.depth, &it->second.rgb}) {
-    for (const FrameKey& f : *keys) {
-      auto frame = frames_.find(f);
-      if (--frame->second.refs == 0) {
-        stats_.bytes -= frame->second.frame.data().size() + 32;
-        frames_.erase(frame);
-      }
-    }
-  }
+  const SharedSequence& contents = it->second.contents;
+  ReleaseFramesLocked(*contents.meta, contents.depth.size(), 0);
+  ReleaseFramesLocked(*contents.meta, contents.rgb.size(), 1);
   stats_.bytes -= it->second.bytes;
-  stats_.steps -= it->second.meta.num_steps();
+  stats_.steps -= contents.meta->num_steps();
   sampler_->Delete(key);
   remover_.Delete(key);
   items_.erase(it);
@@ -157,32 +175,32 @@ Status Table::Insert(msg::Sequence&& sequence, std::chrono::nanoseconds timeout,
   return Status::Ok();
 }
 
-msg::Sequence Table::AssembleLocked(const Item& item) const {
-  msg::Sequence s = item.meta;
-  for (const FrameKey& f : item.depth) s.depth_frames().push_back(frames_.at(f).frame);
-  for (const FrameKey& f : item.rgb) s.rgb_frames().push_back(frames_.at(f).frame);
-  return s;
-}
-
 Status Table::Sample(size_t batch_size, std::chrono::nanoseconds timeout, SampledBatch* out) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::unique_lock<std::mutex> lock(mu_);
   SampledBatch batch;
-  for (size_t i = 0; i < batch_size; ++i) {
-    if (closed_) return Status::Unavailable("replay table closed");
-    const auto left = std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration::zero());
-    if (Status s = limiter_.AwaitCanSample(lock, left); !s.ok()) return s;
-    const SampledKey picked = sampler_->Sample(rng_);
-    batch.keys.push_back(picked.key);
-    batch.probabilities.push_back(picked.probability);
-    batch.sequences.push_back(AssembleLocked(items_.at(picked.key)));
-    limiter_.Sampled();
+  std::vector<SharedSequence> picked_items;
+  picked_items.reserve(batch_size);
+  {
+    std::unique_lock<std::mutex> lock(mu_);
+    for (size_t i = 0; i < batch_size; ++i) {
+      if (closed_) return Status::Unavailable("replay table closed");
+      const auto left =
+          std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration::zero());
+      if (Status s = limiter_.AwaitCanSample(lock, left); !s.ok()) return s;
+      const SampledKey picked = sampler_->Sample(rng_);
+      batch.keys.push_back(picked.key);
+      batch.probabilities.push_back(picked.probability);
+      picked_items.push_back(items_.at(picked.key).contents);
+      limiter_.Sampled();
+    }
+    batch.table_size = items_.size();
+    batch.importance_exponent = AnnealedImportanceExponent(
+        config_.importance_exponent, static_cast<int64_t>(stats_.sampled_items), config_.importance_anneal_samples);
+    stats_.sampled_items += batch_size;
   }
-  batch.table_size = items_.size();
-  batch.importance_exponent = AnnealedImportanceExponent(
-      config_.importance_exponent, static_cast<int64_t>(stats_.sampled_items), config_.importance_anneal_samples);
   batch.importance_weights = ImportanceWeights(batch.probabilities, batch.table_size, batch.importance_exponent);
-  stats_.sampled_items += batch_size;
+  batch.sequences.reserve(picked_items.size());
+  for (const SharedSequence& item : picked_items) batch.sequences.push_back(item.Copy());
   *out = std::move(batch);
   return Status::Ok();
 }
@@ -233,7 +251,13 @@ TableStats Table::stats() const {
 }
 
 Status Table::Checkpoint(const std::string& dir) const {
+  struct Entry {
+    uint64_t key;
+    double priority;
+    SharedSequence contents;
+  };
   std::string data(kMagic);
+  std::vector<Entry> entries;
   {
     std::lock_guard<std::mutex> lock(mu_);
     Put(&data, next_key_);
@@ -242,17 +266,17 @@ Status Table::Checkpoint(const std::string& dir) const {
     Put(&data, limiter_.samples());
     Put(&data, stats_.sampled_items);
     Put(&data, static_cast<uint64_t>(items_.size()));
-    std::vector<uint64_t> keys;
-    for (const auto& [k, item] : items_) keys.push_back(k);
-    std::sort(keys.begin(), keys.end());  // insertion order: keys increase
-    for (uint64_t k : keys) {
-      const Item& item = items_.at(k);
-      const std::vector<uint8_t> bytes = SerializeMessage(AssembleLocked(item));
-      Put(&data, k);
-      Put(&data, item.priority);
-      Put(&data, static_cast<uint64_t>(bytes.size()));
-      data.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    }
+    entries.reserve(items_.size());
+    for (const auto& [key, item] : items_) entries.push_back(Entry{key, item.priority, item.contents});
+  }
+  // Insertion order (keys increase), so that a restored table evicts as this one would.
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
+  for (const Entry& entry : entries) {
+    const std::vector<uint8_t> bytes = SerializeMessage(entry.contents.Copy());
+    Put(&data, entry.key);
+    Put(&data, entry.priority);
+    Put(&data, static_cast<uint64_t>(bytes.size()));
+    data.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   }
   const std::string tmp = dir + ".tmp-" + std::to_string(::getpid());
   std::error_code ec;

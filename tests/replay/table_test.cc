@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -214,6 +216,59 @@ TEST_F(TableCheckpointTest, RoundTripKeepsItemsPrioritiesAndCounters) {
   uint64_t next = 0;
   ASSERT_TRUE(restored.Insert(Seq(9), 1s, &next).ok());
   EXPECT_EQ(next, keys.back() + 1) << "keys continue";
+}
+
+// The checkpoint reads its items after releasing the table's lock: items an
+// insert evicts meanwhile must still be written whole, and the file is the
+// table as it was at one moment (a contiguous run of keys, FIFO order).
+TEST_F(TableCheckpointTest, ACheckpointWrittenWhileInsertsEvictEverythingIsWholeAndConsistent) {
+  TableConfig config = Loose();
+  config.max_steps = 8 * 200;
+  Table table(config);
+  uint64_t next = 0;
+  for (; next < 200; ++next) ASSERT_TRUE(table.Insert(Seq(next), 1s).ok());
+  const std::string path = dir_.path() + "/checkpoint-during-ingest";
+  auto ingest = std::async(std::launch::async, [&] {
+    for (uint64_t i = next; i < next + 1000; ++i) ASSERT_TRUE(table.Insert(Seq(i), 1s).ok());
+  });
+  ASSERT_TRUE(table.Checkpoint(path).ok());
+  ingest.get();
+
+  Table restored(config);
+  ASSERT_TRUE(restored.Restore(path).ok());
+  const TableStats stats = restored.stats();
+  ASSERT_EQ(stats.items, 200u);
+  SampledBatch batch;
+  ASSERT_TRUE(restored.Sample(2000, 1s, &batch).ok());
+  const auto [lowest, highest] = std::minmax_element(batch.keys.begin(), batch.keys.end());
+  EXPECT_EQ(*highest - *lowest, 199u) << "the 200 newest keys at one moment";
+  for (size_t i = 0; i < batch.keys.size(); ++i) {
+    EXPECT_EQ(SerializeToBytes(batch.sequences[i]), SerializeToBytes(Seq(batch.keys[i] - 1)));
+  }
+}
+
+// Samples copy their items' frames after releasing the lock: a batch whose
+// items are all evicted meanwhile still carries them whole.
+TEST(TableTest, SamplesTakenWhileInsertsEvictEverythingCarryWholeSequences) {
+  TableConfig config = Loose();
+  config.max_steps = 8 * 20;
+  Table table(config);
+  for (uint64_t i = 0; i < 20; ++i) ASSERT_TRUE(table.Insert(Seq(i), 1s).ok());
+  std::atomic<bool> done{false};
+  auto ingest = std::async(std::launch::async, [&] {
+    for (uint64_t i = 20; i < 3000; ++i) ASSERT_TRUE(table.Insert(Seq(i), 1s).ok());
+    done = true;
+  });
+  int batches = 0;
+  while (!done.load() || batches == 0) {
+    SampledBatch batch;
+    ASSERT_TRUE(table.Sample(32, 1s, &batch).ok());
+    for (size_t i = 0; i < batch.keys.size(); ++i) {
+      ASSERT_EQ(SerializeToBytes(batch.sequences[i]), SerializeToBytes(Seq(batch.keys[i] - 1)));
+    }
+    ++batches;
+  }
+  ingest.get();
 }
 
 // Found by fuzz_replay_checkpoint: a length near 2^64 wrapped around the

@@ -5,12 +5,17 @@
 //
 // Frames are stored zstd-compressed and once: overlapping sequences of one
 // episode share their frames (reference counted by actor, episode, stream
-// and frame index).
+// and frame index). Stored frames and sequences are immutable and held by
+// shared pointers, Reverb-style: Sample and Checkpoint take references under
+// the table's lock and copy or serialise the data after releasing it, so
+// neither stalls ingest for longer than its bookkeeping; an item evicted
+// meanwhile stays readable by whoever holds its references.
 //
 // Insert and Sample block per the rate limiter up to their timeout; Close()
 // wakes every waiter (they return kUnavailable). Every method is
-// thread-safe. Insert, Sample (per item) and UpdatePriorities (per key) are
-// O(log n) plus the copy of the data.
+// thread-safe. Under the lock, Insert, Sample (per item) and
+// UpdatePriorities (per key) are O(log n) (Insert also compresses raw
+// frames); Sample copies its items' data outside it.
 
 #include <chrono>
 #include <cstdint>
@@ -19,6 +24,7 @@
 #include <mutex>
 #include <random>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -38,7 +44,7 @@ struct SampledBatch {
   std::vector<double> importance_weights;  // (N·P(i))^−σ normalised by the batch max
   uint64_t table_size = 0;                 // N
   double importance_exponent = 0;          // σ used
-  std::vector<msg::Sequence> sequences;
+  std::vector<msg::Sequence> sequences;  // copies, owned by the batch
 };
 
 struct TableStats {
@@ -87,9 +93,10 @@ class Table {
   const TableConfig& config() const { return config_; }
 
   // Atomic: `dir/table.bin` then `dir/DONE` (size and CRC), written into a
-  // temporary directory renamed into place. Blocking: every item is
-  // serialised under the table's lock (inserts and samples wait, O(items +
-  // their frames)); the disk writes come after the lock is released.
+  // temporary directory renamed into place. The table's lock is held only
+  // to take a reference to every item (O(items) pointer copies); items are
+  // serialised and written after it is released, so inserts and samples
+  // proceed meanwhile. The checkpoint is the table as it was at that moment.
   Status Checkpoint(const std::string& dir) const;
   // Replaces the contents with a checkpoint's; kDataLoss unless DONE matches.
   Status Restore(const std::string& dir);
@@ -104,13 +111,20 @@ class Table {
       return std::tie(actor, episode, stream, index) < std::tie(o.actor, o.episode, o.stream, o.index);
     }
   };
+  using SharedFrame = std::shared_ptr<const msg::Frame>;
   struct StoredFrame {
-    msg::Frame frame;  // zstd
-    int refs = 0;
+    SharedFrame frame;  // zstd
+    int refs = 0;       // items that hold it
+  };
+  // An item's contents as stored: immutable, shared with samples and
+  // checkpoints in progress.
+  struct SharedSequence {
+    std::shared_ptr<const msg::Sequence> meta;  // frames removed
+    std::vector<SharedFrame> depth, rgb;
+    msg::Sequence Copy() const;
   };
   struct Item {
-    msg::Sequence meta;  // frames removed
-    std::vector<FrameKey> depth, rgb;
+    SharedSequence contents;
     double priority = 1;
     uint64_t bytes = 0;
   };
@@ -120,9 +134,11 @@ class Table {
   double ClampPriorityLocked(double priority);
   void EvictLocked();
   void DeleteLocked(uint64_t key);
-  msg::Sequence AssembleLocked(const Item& item) const;
-  std::vector<FrameKey> StoreFrames(const msg::Sequence& s, std::vector<msg::Frame>&& frames, uint8_t stream,
-                                    uint64_t* new_bytes);
+  // The key of frame `position` of `stream` in a sequence (stream 0 depth, 1 rgb).
+  static FrameKey KeyOf(const msg::Sequence& meta, uint8_t stream, size_t position);
+  std::vector<SharedFrame> StoreFramesLocked(const msg::Sequence& meta, std::vector<msg::Frame>&& frames,
+                                             uint8_t stream, uint64_t* new_bytes);
+  void ReleaseFramesLocked(const msg::Sequence& meta, size_t count, uint8_t stream);
 
   TableConfig config_;
   mutable std::mutex mu_;
