@@ -19,7 +19,7 @@ void Exercise(const uint8_t* data, size_t size, Validate validate) {
   (void)validate(message);
   const std::vector<uint8_t> again = SerializeMessage(message);
   size_t consumed = 0;
-  if (!CheckCdrEncoding(CdrLayoutOf<Message>(), again.data(), again.size(), &consumed).empty() ||
+  if (!CheckCdrEncoding(CdrLayoutOf<Message>(), again.data(), again.size(), &consumed).ok() ||
       consumed != again.size()) {
     std::abort();  // the layout and the generated code disagree
   }
@@ -37,7 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   switch (kind) {
     case 0:
       Exercise<msg::Sequence>(data, size, [](const msg::Sequence& s) {
-        return ValidateSequence(s).empty() ? CheckSequenceFitsModel(s, testing::SampleModelContract()) : std::string();
+        Status valid = ValidateSequence(s);
+        return valid.ok() ? CheckSequenceFitsModel(s, testing::SampleModelContract()) : valid;
       });
       break;
     case 1: Exercise<msg::Weights>(data, size, [](const auto& m) { return ValidateWeights(m); }); break;

@@ -46,9 +46,6 @@ Status ImportWeights(const WeightsBlob& blob, QNetwork& network) {
   if (blob.bytes.size() != blob.num_elements * element) {
     return Status::InvalidArgument("weights blob size does not match its element count");
   }
-  if (Crc32(blob.bytes.data(), blob.bytes.size()) != blob.checksum) {
-    return Status::DataLoss("weights blob checksum mismatch");
-  }
   const auto type = blob.dtype == BlobDtype::kFloat16 ? torch::kHalf : torch::kFloat;
   const torch::Tensor all =
       torch::from_blob(const_cast<uint8_t*>(blob.bytes.data()), {static_cast<int64_t>(blob.num_elements)},

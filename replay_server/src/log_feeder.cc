@@ -19,9 +19,7 @@ Status LogFeeder::Run() {
     bool go_on = true;
     LogReadReport report;
     const Status read = ReadExperienceLog(log_dir_, [&](msg::Sequence&& sequence) {
-      std::string reason = ValidateSequence(sequence);
-      if (reason.empty()) reason = CheckSequenceFitsModel(sequence, model_);
-      if (!reason.empty()) {
+      if (!ValidateSequence(sequence).ok() || !CheckSequenceFitsModel(sequence, model_).ok()) {
         ++skipped_;
         return true;
       }

@@ -44,7 +44,7 @@ Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir,
   const auto from = LogFrom(checkpoint);
   if (!from) return Status::NotFound(checkpoint + " does not say where the experience log was (" + kLogFromFile + ")");
   return ReadExperienceLog(log_dir, [&](msg::Sequence&& sequence) {
-    if (ValidateSequence(sequence).empty()) table->Preload(std::move(sequence));
+    if (ValidateSequence(sequence).ok()) table->Preload(std::move(sequence));
     return true;
   }, report, *from);
 }
@@ -56,8 +56,8 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
       config_(config),
       experience_(participant, topics::kExperience,
                   [model](const msg::Sequence& s) {
-                    std::string reason = ValidateSequence(s);
-                    return reason.empty() ? CheckSequenceFitsModel(s, model) : reason;
+                    Status valid = ValidateSequence(s);
+                    return valid.ok() ? CheckSequenceFitsModel(s, model) : valid;
                   }),
       requests_(participant, topics::kSampleRequests,
                 [](const msg::SampleRequest& r) { return ValidateSampleRequest(r); }),

@@ -42,7 +42,7 @@ class ReplayApp : public Application {
     if (!preload.empty()) {
       LogReadReport report;
       const Status s = ReadExperienceLog(preload, [&](msg::Sequence&& seq) {
-        if (ValidateSequence(seq).empty()) table_.Preload(std::move(seq));
+        if (ValidateSequence(seq).ok()) table_.Preload(std::move(seq));
         return true;
       }, &report);
       if (!s.ok()) throw std::runtime_error("--preload: " + s.ToString());

@@ -86,7 +86,7 @@ TEST(ObservationEncoderTest, DepthIsQuantizedOverMaxDepthAndClipped) {
   o.camera.depth = {0.0f, 50.0f, 250.0f};
   const EncodedObservation e = ObservationEncoder(100.0, true, 1).Encode(o);
   EXPECT_EQ(e.depth, (std::vector<uint16_t>{0, 32768, 65535}));
-  EXPECT_EQ(ValidateFrame(e.depth_frame, {}), "");
+  EXPECT_TRUE(ValidateFrame(e.depth_frame, {}).ok());
   EXPECT_EQ(e.rgb, o.camera.rgb);
 }
 

@@ -170,7 +170,7 @@ TEST_F(ActorServiceTest, PlaysItsEpisodesWithTheNewestWeightsAndReportsEach) {
   std::set<uint64_t> episode_ids;
   int steps = 0;
   for (size_t i = 0; i < results.size(); ++i) {
-    EXPECT_EQ(ValidateEpisodeResult(results[i]), "");
+    EXPECT_TRUE(ValidateEpisodeResult(results[i]).ok());
     EXPECT_EQ(results[i].actor_id(), 1u);
     EXPECT_EQ(results[i].weights_version(), 5u) << "the newest of the weights waiting";
     if (i > 0) {
@@ -183,7 +183,7 @@ TEST_F(ActorServiceTest, PlaysItsEpisodesWithTheNewestWeightsAndReportsEach) {
   ASSERT_FALSE(sequences.empty());
   int ending = 0;
   for (const auto& s : sequences) {
-    EXPECT_EQ(ValidateSequence(s), "");
+    EXPECT_TRUE(ValidateSequence(s).ok());
     EXPECT_EQ(s.actor_id(), 1u);
     EXPECT_EQ(s.weights_version(), 5u);
     EXPECT_TRUE(episode_ids.count(s.episode_id())) << "a sequence of an episode that was not reported";

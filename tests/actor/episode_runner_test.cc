@@ -46,7 +46,7 @@ TEST_F(EpisodeRunnerTest, EveryStepIsActedOnceAndItsSequencesCoverTheEpisode) {
   ASSERT_FALSE(sequences.empty());
   std::map<uint32_t, int> covered;  // episode step -> sequences holding it
   for (const auto& s : sequences) {
-    EXPECT_EQ(ValidateSequence(s), "");
+    EXPECT_TRUE(ValidateSequence(s).ok());
     EXPECT_EQ(s.actor_id(), 3u);
     EXPECT_EQ(s.episode_id(), 42u);
     EXPECT_EQ(s.lstm_h().size(), 16u);
@@ -79,7 +79,7 @@ TEST_F(EpisodeRunnerTest, EveryAlgorithmsSequencesFitItsRunsModelContract) {
     ASSERT_TRUE(runner.Run(1, 2, 1.0, hooks).has_value()) << algorithm;
     ASSERT_FALSE(sequences.empty()) << algorithm;
     for (const auto& s : sequences) {
-      EXPECT_EQ(CheckSequenceFitsModel(s, ModelContractOf(config)), "") << algorithm;
+      EXPECT_TRUE(CheckSequenceFitsModel(s, ModelContractOf(config)).ok()) << algorithm;
     }
   }
 }

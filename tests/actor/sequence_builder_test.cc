@@ -75,7 +75,7 @@ TEST(SequenceBuilderTest, OverlappingWindowsAndOneEndingAtTheEpisodeEnd) {
   EXPECT_EQ(starts, (std::vector<uint32_t>{0, 4, 8, 12, 14}));
   for (const auto& s : seqs) {
     EXPECT_EQ(s.num_steps(), 8u);
-    EXPECT_EQ(ValidateSequence(s), "");
+    EXPECT_TRUE(ValidateSequence(s).ok());
     EXPECT_EQ(s.actor_id(), 3u);
     EXPECT_EQ(s.episode_id(), 42u);
     EXPECT_EQ(s.weights_version(), 7u);
@@ -117,7 +117,7 @@ TEST(SequenceBuilderTest, ShortEpisodeBecomesOneShortSequence) {
   EXPECT_EQ(seqs[0].depth_frames().size(), 3u + 5u + 1u);
   EXPECT_EQ(seqs[0].step_end().back(), static_cast<uint8_t>(StepEnd::kTruncated));
   EXPECT_EQ(seqs[0].discounts().back(), 1.0f);  // a truncation bootstraps
-  EXPECT_EQ(ValidateSequence(seqs[0]), "");
+  EXPECT_TRUE(ValidateSequence(seqs[0]).ok());
 }
 
 // η max + (1 − η) mean of the one-step TD errors of steps [from, to) of RunEpisode.

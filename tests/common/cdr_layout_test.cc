@@ -43,7 +43,7 @@ TYPED_TEST_SUITE(CdrLayoutTest, MessageTypes);
 TYPED_TEST(CdrLayoutTest, TheLayoutWalksTheWholeEncodingOfAFullMessage) {
   const std::vector<uint8_t> bytes = SerializeMessage(FullMessage<TypeParam>());
   size_t consumed = 0;
-  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<TypeParam>(), bytes.data(), bytes.size(), &consumed), "");
+  EXPECT_TRUE(CheckCdrEncoding(CdrLayoutOf<TypeParam>(), bytes.data(), bytes.size(), &consumed).ok());
   EXPECT_EQ(consumed, bytes.size());
   TypeParam decoded;
   EXPECT_TRUE(DeserializeMessage(bytes.data(), bytes.size(), &decoded));
@@ -90,11 +90,11 @@ TEST_F(CdrDamageTest, AStructSequenceLengthBeyondItsElementsIsRefusedBeforeDecod
   ASSERT_EQ(LittleEndianU32(bytes, kDepthFramesLengthOffset), sequence.depth_frames().size());
   const uint32_t rest = static_cast<uint32_t>(bytes.size() - kDepthFramesLengthOffset - 4);
   std::memcpy(bytes.data() + kDepthFramesLengthOffset, &rest, 4);
-  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::Sequence>(), bytes.data(), bytes.size()),
+  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::Sequence>(), bytes.data(), bytes.size()).message(),
             "depth_frames[].data: length beyond the payload");
   const uint32_t too_many = rest + 1;
   std::memcpy(bytes.data() + kDepthFramesLengthOffset, &too_many, 4);
-  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::Sequence>(), bytes.data(), bytes.size()),
+  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::Sequence>(), bytes.data(), bytes.size()).message(),
             "depth_frames: length beyond the payload");
 }
 
@@ -131,7 +131,7 @@ TEST_F(CdrDamageTest, ABooleanThatIsNeitherZeroNorOneIsRefusedWithoutThrowing) {
 TEST_F(CdrDamageTest, AnEncapsulationOtherThanPlainCdrIsRefused) {
   std::vector<uint8_t> bytes = SerializeMessage(MakeCurriculum(1, 2));
   bytes[1] = 3;  // PL_CDR_LE: a parameter list, not our @final types
-  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::Curriculum>(), bytes.data(), bytes.size()),
+  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::Curriculum>(), bytes.data(), bytes.size()).message(),
             "not a plain CDR encapsulation");
 }
 
@@ -146,9 +146,8 @@ TEST_F(CdrDamageTest, ABigEndianEncodingIsWalkedInItsOwnByteOrder) {
       0, 0, 0, 0, 0, 0, 0, 9,         // request_id
       0, 0, 0, 32, 0, 0, 0, 2};       // batch_size, credits
   size_t consumed = 0;
-  EXPECT_EQ(CheckCdrEncoding(CdrLayoutOf<msg::SampleRequest>(), big_endian_request.data(),
-                             big_endian_request.size(), &consumed),
-            "");
+  EXPECT_TRUE(CheckCdrEncoding(CdrLayoutOf<msg::SampleRequest>(), big_endian_request.data(),
+                             big_endian_request.size(), &consumed).ok());
   EXPECT_EQ(consumed, big_endian_request.size());
   msg::SampleRequest decoded;
   ASSERT_TRUE(DeserializeMessage(big_endian_request.data(), big_endian_request.size(), &decoded));

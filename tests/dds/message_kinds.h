@@ -25,7 +25,7 @@ template <>
 struct Kind<msg::Sequence> {
   static constexpr TopicSpec topic = topics::kExperience;
   static msg::Sequence Make(const PeerOptions& o, uint64_t i) { return MakeSequence(o.seed, i, o.shape); }
-  static std::string Validate(const msg::Sequence& m) { return ValidateSequence(m); }
+  static Status Validate(const msg::Sequence& m) { return ValidateSequence(m); }
 };
 template <>
 struct Kind<msg::Weights> {
@@ -33,44 +33,44 @@ struct Kind<msg::Weights> {
   static msg::Weights Make(const PeerOptions& o, uint64_t i) {
     return MakeWeights(o.seed, i, o.weights_floats);
   }
-  static std::string Validate(const msg::Weights& m) { return ValidateWeights(m); }
+  static Status Validate(const msg::Weights& m) { return ValidateWeights(m); }
 };
 template <>
 struct Kind<msg::SampleRequest> {
   static constexpr TopicSpec topic = topics::kSampleRequests;
   static msg::SampleRequest Make(const PeerOptions& o, uint64_t i) { return MakeSampleRequest(o.seed, i); }
-  static std::string Validate(const msg::SampleRequest& m) { return ValidateSampleRequest(m); }
+  static Status Validate(const msg::SampleRequest& m) { return ValidateSampleRequest(m); }
 };
 template <>
 struct Kind<msg::SampleBatch> {
   static constexpr TopicSpec topic = topics::kSampleBatches;
   static msg::SampleBatch Make(const PeerOptions& o, uint64_t i) { return MakeSampleBatch(o.seed, i); }
-  static std::string Validate(const msg::SampleBatch& m) { return ValidateSampleBatch(m); }
+  static Status Validate(const msg::SampleBatch& m) { return ValidateSampleBatch(m); }
 };
 template <>
 struct Kind<msg::PriorityUpdate> {
   static constexpr TopicSpec topic = topics::kPriorityUpdates;
   static msg::PriorityUpdate Make(const PeerOptions& o, uint64_t i) { return MakePriorityUpdate(o.seed, i); }
-  static std::string Validate(const msg::PriorityUpdate& m) { return ValidatePriorityUpdate(m); }
+  static Status Validate(const msg::PriorityUpdate& m) { return ValidatePriorityUpdate(m); }
 };
 template <>
 struct Kind<msg::EpisodeResult> {
   static constexpr TopicSpec topic = topics::kEpisodeResults;
   static msg::EpisodeResult Make(const PeerOptions& o, uint64_t i) { return MakeEpisodeResult(o.seed, i); }
-  static std::string Validate(const msg::EpisodeResult& m) { return ValidateEpisodeResult(m); }
+  static Status Validate(const msg::EpisodeResult& m) { return ValidateEpisodeResult(m); }
 };
 template <>
 struct Kind<msg::ProcessStatus> {
   static constexpr TopicSpec topic = topics::kStatus;
   static msg::ProcessStatus Make(const PeerOptions& o, uint64_t i) { return MakeProcessStatus(o.seed, i); }
-  static std::string Validate(const msg::ProcessStatus& m) { return ValidateProcessStatus(m); }
+  static Status Validate(const msg::ProcessStatus& m) { return ValidateProcessStatus(m); }
 };
 
 template <>
 struct Kind<msg::Curriculum> {
   static constexpr TopicSpec topic = topics::kCurriculum;
   static msg::Curriculum Make(const PeerOptions& o, uint64_t i) { return MakeCurriculum(o.seed, i); }
-  static std::string Validate(const msg::Curriculum& m) { return ValidateCurriculum(m); }
+  static Status Validate(const msg::Curriculum& m) { return ValidateCurriculum(m); }
 };
 
 // Calls f(Message{}) for the type named `kind`; false if unknown.

@@ -99,16 +99,16 @@ TEST(WeightsBlobTest, Float16HalvesTheSizeWithinHalfPrecision) {
   for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::allclose(pa[i], pb[i], 1e-3, 1e-4));
 }
 
-TEST(WeightsBlobTest, WrongArchitectureOrCorruptBlobIsRefusedAndLeavesTheNetwork) {
+TEST(WeightsBlobTest, WrongArchitectureOrSizeIsRefusedAndLeavesTheNetwork) {
   QNetwork a(TinyModel());
   ModelConfig bigger = TinyModel();
   bigger.fc_size = 32;
   QNetwork b(bigger);
   const WeightsBlob before = ExportWeights(b);
   EXPECT_EQ(ImportWeights(ExportWeights(a), b).code(), StatusCode::kInvalidArgument);
-  WeightsBlob corrupt = ExportWeights(b);
-  corrupt.bytes[5] ^= 0x40;
-  EXPECT_EQ(ImportWeights(corrupt, b).code(), StatusCode::kDataLoss);
+  WeightsBlob truncated = ExportWeights(b);
+  truncated.bytes.pop_back();
+  EXPECT_EQ(ImportWeights(truncated, b).code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(ExportWeights(b).bytes, before.bytes);
 }
 

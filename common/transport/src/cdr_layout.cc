@@ -186,17 +186,16 @@ template <> const CdrStruct& CdrLayoutOf<msg::RunInvitation>() { return kRunInvi
 template <> const CdrStruct& CdrLayoutOf<msg::JoinRequest>() { return kJoinRequest; }
 template <> const CdrStruct& CdrLayoutOf<msg::JoinGrant>() { return kJoinGrant; }
 
-std::string CheckCdrEncoding(const CdrStruct& layout, const uint8_t* payload, size_t size,
-                             size_t* consumed) {
-  if (size < kEncapsulationSize) return "no encapsulation header";
+Status CheckCdrEncoding(const CdrStruct& layout, const uint8_t* payload, size_t size, size_t* consumed) {
+  if (size < kEncapsulationSize) return Status::InvalidArgument("no encapsulation header");
   if (payload[0] != 0 || (payload[1] != kCdrBigEndian && payload[1] != kCdrLittleEndian)) {
-    return "not a plain CDR encapsulation";
+    return Status::InvalidArgument("not a plain CDR encapsulation");
   }
   CdrWalker walker(payload + kEncapsulationSize, size - kEncapsulationSize,
                    payload[1] == kCdrLittleEndian);
   std::string error = walker.Walk(layout);
   if (consumed != nullptr) *consumed = kEncapsulationSize + walker.position();
-  return error;
+  return error.empty() ? Status::Ok() : Status::InvalidArgument(std::move(error));
 }
 
 }  // namespace trackgym

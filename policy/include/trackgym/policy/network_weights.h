@@ -17,8 +17,11 @@ std::string ArchitectureSignature(const QNetwork& network);
 
 WeightsBlob ExportWeights(const QNetwork& network, BlobDtype dtype = BlobDtype::kFloat32);
 
-// kInvalidArgument for another architecture or a size mismatch, kDataLoss
-// for a checksum mismatch; the network is unchanged then.
+// kInvalidArgument for another architecture or a size mismatch; the network
+// is unchanged then. The checksum is not verified here: it is verified once
+// where a blob crosses a trust boundary — ValidateWeights for a weights
+// message, the checkpoint reader for a file — and a blob made in this
+// process needs none.
 Status ImportWeights(const WeightsBlob& blob, QNetwork& network);
 
 }  // namespace trackgym::policy

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "trackgym/common/status.h"
+
 namespace trackgym {
 
 struct CdrStruct;
@@ -59,12 +61,12 @@ template <> const CdrStruct& CdrLayoutOf<msg::RunInvitation>();
 template <> const CdrStruct& CdrLayoutOf<msg::JoinRequest>();
 template <> const CdrStruct& CdrLayoutOf<msg::JoinGrant>();
 
-// Empty when `payload` (4-byte encapsulation header first, plain CDR, either
-// byte order) holds a complete encoding of `layout`; else why not, naming the
-// field (a short fixed text: fit to be a counter's name). Bytes after the
+// Ok when `payload` (4-byte encapsulation header first, plain CDR, either
+// byte order) holds a complete encoding of `layout`; else kInvalidArgument
+// saying why not, naming the field (a short fixed text: fit to be a
+// counter's name). Bytes after the
 // encoding are allowed (padding, or fields of a newer writer) and counted in
 // `*consumed` when given: the bytes the encoding takes, header included.
-std::string CheckCdrEncoding(const CdrStruct& layout, const uint8_t* payload, size_t size,
-                             size_t* consumed = nullptr);
+Status CheckCdrEncoding(const CdrStruct& layout, const uint8_t* payload, size_t size, size_t* consumed = nullptr);
 
 }  // namespace trackgym

@@ -33,7 +33,7 @@ template <typename Message, typename Generated>
 class GuardedPubSubType : public Generated {
  public:
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
-    std::string reason = CheckCdrEncoding(CdrLayoutOf<Message>(), payload->data, payload->length);
+    std::string reason = CheckCdrEncoding(CdrLayoutOf<Message>(), payload->data, payload->length).message();
     if (reason.empty()) {
       try {
         if (!Generated::deserialize(payload, data)) reason = "decoder ran out of bytes";

@@ -1,9 +1,9 @@
 #pragma once
 // Structural validation of every TrackGym message a process receives.
 //
-// Each function returns "" for a valid message, else a short, stable reason
-// ("bad schema version", "NaN reward", ...) used as a counter key and in
-// logs. Cheap: sizes and finiteness only, plus a CRC over a weights blob;
+// Each function returns Ok for a valid message, else kInvalidArgument whose
+// message is a short, stable reason ("bad schema version", "NaN reward", ...)
+// used as a counter key and in logs. Cheap: sizes and finiteness only, plus a CRC over a weights blob;
 // frames are not decoded (zstd frames are checked by their header).
 
 #include <trackgym/msg/Experience.h>
@@ -14,6 +14,8 @@
 
 #include <cstdint>
 #include <string>
+
+#include "trackgym/common/status.h"
 
 namespace trackgym {
 
@@ -46,28 +48,27 @@ struct ModelContract {
   uint32_t num_actions = 0;
 };
 
-std::string ValidateFrame(const msg::Frame& frame, const SequenceLimits& limits);
-std::string ValidateSequence(const msg::Sequence& sequence, const SequenceLimits& limits = {});
-// "" when a (valid) sequence fits `contract`, else a short stable reason.
-std::string CheckSequenceFitsModel(const msg::Sequence& sequence, const ModelContract& contract);
+Status ValidateFrame(const msg::Frame& frame, const SequenceLimits& limits);
+Status ValidateSequence(const msg::Sequence& sequence, const SequenceLimits& limits = {});
+// Ok when a (valid) sequence fits `contract`, else a short stable reason.
+Status CheckSequenceFitsModel(const msg::Sequence& sequence, const ModelContract& contract);
 // Verifies the checksum and that every parameter is finite too. max_bytes
 // bounds the blob (default 1 GiB).
-std::string ValidateWeights(const msg::Weights& weights, uint64_t max_bytes = uint64_t{1} << 30);
-std::string ValidateSampleRequest(const msg::SampleRequest& request, const BatchLimits& limits = {});
-std::string ValidateSampleBatch(const msg::SampleBatch& batch, const SequenceLimits& limits = {},
-                                const BatchLimits& batch_limits = {});
-std::string ValidatePriorityUpdate(const msg::PriorityUpdate& update,
-                                   const BatchLimits& limits = {});
-std::string ValidateEpisodeResult(const msg::EpisodeResult& result);
-std::string ValidateProcessStatus(const msg::ProcessStatus& status);
-std::string ValidateCurriculum(const msg::Curriculum& curriculum);
+Status ValidateWeights(const msg::Weights& weights, uint64_t max_bytes = uint64_t{1} << 30);
+Status ValidateSampleRequest(const msg::SampleRequest& request, const BatchLimits& limits = {});
+Status ValidateSampleBatch(const msg::SampleBatch& batch, const SequenceLimits& limits = {},
+                           const BatchLimits& batch_limits = {});
+Status ValidatePriorityUpdate(const msg::PriorityUpdate& update, const BatchLimits& limits = {});
+Status ValidateEpisodeResult(const msg::EpisodeResult& result);
+Status ValidateProcessStatus(const msg::ProcessStatus& status);
+Status ValidateCurriculum(const msg::Curriculum& curriculum);
 // At most kMaxAcknowledgedActors actors, each once.
 inline constexpr size_t kMaxAcknowledgedActors = 1024;
-std::string ValidateExperienceAcks(const msg::ExperienceAcks& acks);
+Status ValidateExperienceAcks(const msg::ExperienceAcks& acks);
 // The lobby of a served run (idl/Lobby.idl): a run id of the allowed
 // characters, a config of at most 1 MB, at most 256 actors asked or granted.
-std::string ValidateRunInvitation(const msg::RunInvitation& invitation);
-std::string ValidateJoinRequest(const msg::JoinRequest& request);
-std::string ValidateJoinGrant(const msg::JoinGrant& grant);
+Status ValidateRunInvitation(const msg::RunInvitation& invitation);
+Status ValidateJoinRequest(const msg::JoinRequest& request);
+Status ValidateJoinGrant(const msg::JoinGrant& grant);
 
 }  // namespace trackgym

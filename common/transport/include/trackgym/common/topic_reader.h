@@ -38,9 +38,9 @@
 
 namespace trackgym {
 
-// Returns an empty string for a valid message, else the reason it is not.
+// Ok for a valid message, else a status whose message is the reason it is not.
 template <typename Message>
-using MessageValidator = std::function<std::string(const Message&)>;
+using MessageValidator = std::function<Status(const Message&)>;
 
 struct ReaderCounters {
   uint64_t accepted = 0;
@@ -163,9 +163,8 @@ class TopicReader {
         continue;
       }
       if (!info.valid_data) continue;  // dispose / unregister notifications
-      const std::string reason = validator_ ? validator_(message) : std::string();
-      if (!reason.empty()) {
-        Reject(reason);
+      if (Status valid = validator_ ? validator_(message) : Status::Ok(); !valid.ok()) {
+        Reject(valid.message());
         continue;
       }
       {
