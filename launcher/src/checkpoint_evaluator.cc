@@ -5,14 +5,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/checkpoint_directory.h"
-#include "trackgym/policy/network_weights.h"
+#include "trackgym/common/durable_file.h"
+#include "trackgym/learner/load_policy.h"
 
 namespace trackgym::launcher {
 namespace {
 
 namespace fs = std::filesystem;
 constexpr char kMarker[] = "MANIFEST";  // R2d2Learner::SaveCheckpoint writes it last
+constexpr char kStagingPrefix[] = ".evaluating-";
 // The last four columns count the failures by how they ended; runs before
 // they were added have only the first eight.
 constexpr char kHeader[] =
@@ -36,11 +39,34 @@ int64_t CheckpointUpdate(const std::string& path) {
   return std::stoll(name.substr(name.find('-') + 1));
 }
 
+// Links every file of `checkpoint` into a fresh `staging` directory (copies
+// where the file system cannot link). Checkpoint files are never rewritten
+// in place, so the links hold the checkpoint as it was even if it is pruned.
+Status StageCheckpoint(const std::string& checkpoint, const std::string& staging) {
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  fs::create_directories(staging, ec);
+  for (const fs::directory_entry& file : fs::directory_iterator(checkpoint, ec)) {
+    const fs::path to = fs::path(staging) / file.path().filename();
+    fs::create_hard_link(file.path(), to, ec);
+    if (ec) fs::copy_file(file.path(), to, ec);
+    if (ec) break;
+  }
+  if (!ec) return Status::Ok();
+  fs::remove_all(staging);
+  return Status::Unavailable("cannot take checkpoint " + checkpoint + " (pruned meanwhile?): " + ec.message());
+}
+
 }  // namespace
 
 CheckpointEvaluator::CheckpointEvaluator(const TrackGymConfig& config, std::string run_dir)
-    : config_(config), run_dir_(std::move(run_dir)), learner_(config.model, config.learner) {
+    : config_(config), run_dir_(std::move(run_dir)) {
   if (!fs::is_directory(run_dir_)) throw std::runtime_error("no run directory " + run_dir_);
+  // What an evaluator killed mid-evaluation left.
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(run_dir_, ec)) {
+    if (entry.path().filename().string().rfind(kStagingPrefix, 0) == 0) fs::remove_all(entry.path(), ec);
+  }
   ReadPreviousEvaluations();
 }
 
@@ -93,22 +119,32 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   // The learner names a checkpoint by its update count.
   const int64_t update = newest.empty() ? -1 : CheckpointUpdate(newest);
   if (update <= last_update_) return Status::NotFound("no new checkpoint");
-  if (Status s = learner_.LoadCheckpoint(newest); !s.ok()) return s;
-  policy::ActingPolicy policy(learner_.model_config(), config_.training.evaluation.seed);
-  if (Status s = policy.LoadWeights(policy::ExportWeights(learner_.policy())); !s.ok()) return s;
+  const std::string staging = run_dir_ + "/" + kStagingPrefix + std::to_string(update);
+  if (Status s = StageCheckpoint(newest, staging); !s.ok()) return s;
+  const policy::ModelConfig model = actor::ActingModel(config_);
+  learner::LoadedPolicy loaded;
+  if (Status s = learner::LoadPolicy(staging, model, config_.training.evaluation.seed, &loaded); !s.ok()) {
+    fs::remove_all(staging);
+    return s;
+  }
   EvaluationOptions options;
   options.episodes = config_.training.evaluation.episodes;
   options.seed = config_.training.evaluation.seed;
   CheckpointEvaluation e;
   e.update = update;
   e.time_s = time_s;
-  e.result = EvaluatePolicy(EvaluationEnv(config_), learner_.model_config(), &policy, options, keep_going);
+  e.result = EvaluatePolicy(EvaluationEnv(config_), model, loaded.policy.get(), options, keep_going);
+  e.best = e.result.episodes == options.episodes && (!best_ || Better(e.result, best_->result));
+  if (!e.best) fs::remove_all(staging);
   if (e.result.episodes < options.episodes) return Status::Unavailable("evaluation stopped");
   last_update_ = e.update;
-  e.best = !best_ || Better(e.result, best_->result);
   if (e.best) {
     const std::string best_dir = run_dir_ + "/best";
-    if (Status s = learner_.SaveCheckpoint(best_dir + "/checkpoint-" + std::to_string(e.update)); !s.ok()) return s;
+    std::error_code ec;
+    fs::create_directories(best_dir, ec);
+    if (Status s = PublishDirectory(staging, best_dir + "/checkpoint-" + std::to_string(e.update)); !s.ok()) {
+      return s;
+    }
     PruneCheckpoints(best_dir, kMarker, 1);
     best_ = e;
   }

@@ -12,6 +12,7 @@
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/launcher/checkpoint_evaluator.h"
 #include "trackgym/launcher/policy_evaluation.h"
+#include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/sim/drone_env.h"
 
@@ -138,7 +139,13 @@ TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluat
   EXPECT_EQ(evaluator.EvaluateNewest(2, always, &e).code(), StatusCode::kNotFound);
 
   ASSERT_TRUE(AlwaysLearner(config, sim::Action::kForward).SaveCheckpoint(Checkpoint(20)).ok());
-  ASSERT_TRUE(evaluator.EvaluateNewest(3, always, &e).ok());
+  // The learner prunes the checkpoint while it is being evaluated.
+  const auto pruned_meanwhile = [&] {
+    std::filesystem::remove_all(Checkpoint(20));
+    return true;
+  };
+  ASSERT_TRUE(evaluator.EvaluateNewest(3, pruned_meanwhile, &e).ok());
+  ASSERT_FALSE(std::filesystem::exists(Checkpoint(20)));
   EXPECT_EQ(e.update, 20);
   EXPECT_EQ(e.result.successes(), 4);
   EXPECT_TRUE(e.best);
@@ -147,6 +154,10 @@ TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluat
   EXPECT_EQ(best[0].first, 20u);
   learner::R2d2Learner loaded(config.model, config.learner);
   ASSERT_TRUE(loaded.LoadCheckpoint(best[0].second).ok()) << "the best copy is a complete checkpoint";
+  for (const auto& entry : std::filesystem::directory_iterator(run_dir_)) {
+    EXPECT_EQ(entry.path().filename().string().rfind(".evaluating-", 0), std::string::npos)
+        << entry.path() << " left behind";
+  }
 
   ASSERT_TRUE(AlwaysLearner(config, sim::Action::kUp).SaveCheckpoint(Checkpoint(30)).ok());
   ASSERT_TRUE(evaluator.EvaluateNewest(4, always, &e).ok());

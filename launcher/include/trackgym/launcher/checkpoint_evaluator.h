@@ -4,14 +4,17 @@
 // depend on the moment it stops (a policy can gain or lose half its success
 // rate within a few hundred updates).
 //
-// EvaluateNewest() loads the newest complete checkpoint in run_dir/checkpoints
-// when it has more updates than the last one evaluated, and plays
-// `training.evaluation.episodes` greedy episodes on seeds from
-// `training.evaluation.seed` (see EvaluationSchedule). Each evaluation is
-// appended to run_dir/evaluations.csv. One whose success rate beats every
-// earlier one (ties: the higher mean reward) is saved as
-// run_dir/best/checkpoint-<updates>, atomically, and the previous best is
-// then removed. A resumed run continues from evaluations.csv.
+// EvaluateNewest() takes the newest complete checkpoint in run_dir/checkpoints
+// when it has more updates than the last one evaluated — hard links to its
+// files in run_dir/.evaluating-<updates>, so the learner may prune it
+// meanwhile —, loads only its policy (learner::LoadPolicy: no optimizer, no
+// target network), and plays `training.evaluation.episodes` greedy episodes
+// on seeds from `training.evaluation.seed` (see EvaluationSchedule). Each
+// evaluation is appended to run_dir/evaluations.csv. One whose success rate
+// beats every earlier one (ties: the higher mean reward) becomes
+// run_dir/best/checkpoint-<updates> (the whole learner checkpoint, renamed
+// into place, so it resumes and transfers like any other), and the previous
+// best is then removed. A resumed run continues from evaluations.csv.
 //
 // Blocking for the evaluation's env steps (seconds); call from one thread.
 // Construction throws std::runtime_error for an unusable run directory.
@@ -24,7 +27,6 @@
 #include "trackgym/common/status.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/launcher/policy_evaluation.h"
-#include "trackgym/learner/r2d2_learner.h"
 
 namespace trackgym::launcher {
 
@@ -56,7 +58,6 @@ class CheckpointEvaluator {
 
   TrackGymConfig config_;
   std::string run_dir_;
-  learner::R2d2Learner learner_;
   int64_t last_update_ = -1;
   std::optional<CheckpointEvaluation> best_;
 };
