@@ -14,7 +14,7 @@
 // paper's Fig. 5 network (the model defaults) at 45×128 and 90×256.
 //
 //   learner_updates [--config FILE] [--sequence T] [--burn-in N] [--updates 10] [--batch 32]
-//                   [--threads 2] [--precision float32|bfloat16] [--basic-only]
+//                   [--threads 2] [--precision auto|float32|bfloat16] [--basic-only]
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +27,7 @@
 #include "trackgym/common/memory_reuse.h"
 #include "trackgym/config/trackgym_config.h"
 #include "trackgym/policy/acting_policy.h"
+#include "trackgym/policy/precision.h"
 #include "trackgym/policy/precision_scope.h"
 #include "trackgym/learner/r2d2_learner.h"
 
@@ -134,7 +135,7 @@ int main(int argc, char** argv) {
   cli.add_option("--updates", updates, "timed updates per row")->check(CLI::PositiveNumber)->capture_default_str();
   cli.add_option("--batch", batch_size)->check(CLI::PositiveNumber)->capture_default_str();
   cli.add_option("--threads", threads, "intra-op threads for learning")->check(CLI::PositiveNumber)->capture_default_str();
-  cli.add_option("--precision", precision, "float32 or bfloat16 (default: the config's)");
+  cli.add_option("--precision", precision, "auto, float32 or bfloat16 (default: the config's)");
   cli.add_flag("--basic-only", basic_only, "only the config's row");
   CLI11_PARSE(cli, argc, argv);
 
@@ -156,8 +157,8 @@ int main(int argc, char** argv) {
   std::printf("batch %d x %d steps (burn-in %d), %d threads for learning, 1 for acting\n", batch_size, sequence,
               burn_in, threads);
   std::printf("peak of these threads (2048^3 product, as a matmul or a 1x1 conv): float32 %.0f GFLOP/s, "
-              "bfloat16 %.0f GFLOP/s\n",
-              peak32, peak16);
+              "bfloat16 %.0f GFLOP/s (%s)\n",
+              peak32, peak16, policy::CpuHasNativeBfloat16() ? "native bfloat16" : "no native bfloat16");
   std::printf("%-6s %-8s %-9s %8s %9s %9s %9s %10s %7s %8s %7s %9s %9s %8s\n", "net", "input", "precision", "params",
               "update s", "updates/s", "learned/s", "GFLOP/upd", "GFLOP/s", "of peak", "bare s", "bare/full",
               "FLOP b/f", "act ms");
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
     learning.burn_in = burn_in;
     learning.threads = threads;
     if (!precision.empty()) learning.precision = precision;
+    learning.precision = policy::ResolvePrecision(learning.precision, policy::CpuHasNativeBfloat16());
     policy::ModelConfig model = row.model;
     ApplyAlgorithmPreset(&learning, &model);
     R2d2Learner learner(model, learning);

@@ -31,6 +31,8 @@ for s in "${seeds[@]}"; do
   echo "seed $s: training for $duration ($(date -u +%H:%M) UTC)"
   "$build/launcher/trackgym" train --config "$config" --seed "$s" --duration "$duration" --run-dir "$run" \
     > "$dir/seed-$s.out" 2>&1
+  # Seeds may be run on different machines (sessions): say which CPU ran this one.
+  sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1 > "$run/cpu.txt"
   "$build/launcher/trackgym" eval --checkpoint "$run/best" --episodes 100 > "$run/best_eval.txt.tmp"
   mv "$run/best_eval.txt.tmp" "$run/best_eval.txt"
   "$build/launcher/trackgym" eval --checkpoint "$run" --episodes 100 > "$run/final_eval.txt.tmp"
@@ -56,12 +58,15 @@ for s in seeds:
     summary = open(f"{d}/seed-{s}.out").read()
     rate = re.search(r"env steps \(([\d.]+) steps/s\), [\d.]+ updates \(([\d.]+)/s\)", summary)
     best, final = success(f"{run}/best_eval.txt"), success(f"{run}/final_eval.txt")
-    rows.append((s, best, final, first, jump, rate.group(2), rate.group(1)))
+    passes = re.search(r"network passes in (\w+)", open(f"{run}/logs/learner.log").read())
+    machine = f"{open(f'{run}/cpu.txt').read().strip()}, {passes.group(1) if passes else '?'}"
+    rows.append((s, best, final, first, jump, rate.group(2), rate.group(1), machine))
 out = ["| seed | best: succ %, steps, reward | final: succ %, steps, reward | first eval >= 60 % (min) | "
-       "largest jump, 2nd half (points) | updates/s | env steps/s |", "| --- | --- | --- | --- | --- | --- | --- |"]
-for s, b, f, first, jump, ups, sps in rows:
+       "largest jump, 2nd half (points) | updates/s | env steps/s | CPU, network passes |",
+       "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+for s, b, f, first, jump, ups, sps, machine in rows:
     out.append(f"| {s} | {b[0]:.0f}, {b[1]}, {b[2]:.1f} | {f[0]:.0f}, {f[1]}, {f[2]:.1f} | "
-               f"{'-' if first is None else f'{first:.0f}'} | {jump:.0f} | {ups} | {sps} |")
+               f"{'-' if first is None else f'{first:.0f}'} | {jump:.0f} | {ups} | {sps} | {machine} |")
 if firsts:
     out.append(f"\nMinutes to the first evaluation >= 60 %: median {statistics.median(firsts):.0f}, "
                f"range {min(firsts):.0f}–{max(firsts):.0f} ({len(firsts)} of {len(seeds)} seeds got there).")

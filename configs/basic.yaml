@@ -48,9 +48,10 @@ learner:
   # over ~500 updates (~2 minutes): single snapshots of the online network
   # swung by 20–50 points between checkpoints minutes apart.
   policy_averaging: 0.002
-  # bfloat16 network passes (this CPU has AVX512-BF16): 1.6x the updates/s
-  # of float32 (docs/learner.md).
-  precision: bfloat16
+  # bfloat16 network passes where the CPU has them natively (AVX512-BF16,
+  # AMX-BF16: 1.6x the updates/s of float32), float32 elsewhere (emulated
+  # bfloat16 ran 18x slower than float32 on an AVX2 CPU; docs/learner.md).
+  precision: auto
 actor:
   # With the launcher's default 2 actors, Ape-X's alpha of 7 gives ε = 0.4
   # and 0.0007; alpha 3 gives 0.4 and 0.026.

@@ -1,8 +1,9 @@
 # policy/: the network an actor acts with and the learner trains — its
 # shape, the frame contract, exploration, the weights blob and its message.
 
-# What needs no LibTorch: the model config, exploration schedules.
-add_library(trackgym_policy_config STATIC src/model_config.cc src/epsilon_schedule.cc src/exploration.cc)
+# What needs no LibTorch: the model config, exploration schedules, precision.
+add_library(trackgym_policy_config STATIC src/model_config.cc src/epsilon_schedule.cc src/exploration.cc
+  src/precision.cc)
 target_include_directories(trackgym_policy_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackgym_policy_config PUBLIC trackgym_core)
 trackgym_strict_warnings(trackgym_policy_config)

@@ -76,7 +76,7 @@ trackgym_strict_warnings(learner_tests)
 gtest_discover_tests(learner_tests TEST_PREFIX "learner." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 
 # The network, its weights and exploration (real LibTorch).
-add_executable(policy_tests policy/exploration_test.cc policy/network_test.cc)
+add_executable(policy_tests policy/exploration_test.cc policy/network_test.cc policy/precision_test.cc)
 target_include_directories(policy_tests PRIVATE policy)
 target_link_libraries(policy_tests PRIVATE trackgym_test_support trackgym_policy GTest::gtest_main)
 trackgym_strict_warnings(policy_tests)

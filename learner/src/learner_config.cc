@@ -30,8 +30,8 @@ void LearningConfig::Validate() const {
     ConfigCheck(learning_rate_final > 0 && learning_rate_final <= learning_rate, "learning_rate_final",
                 Str(learning_rate_final), "must be in (0, learning_rate] when learning_rate_decay_updates is set");
   }
-  ConfigCheck(precision == "float32" || precision == "bfloat16", "precision", precision,
-              "must be float32 or bfloat16");
+  ConfigCheck(precision == "auto" || precision == "float32" || precision == "bfloat16", "precision", precision,
+              "must be auto, float32 or bfloat16");
   ConfigCheck(adam_epsilon > 0, "adam_epsilon", Str(adam_epsilon), "must be > 0");
   ConfigCheck(max_grad_norm > 0, "max_grad_norm", Str(max_grad_norm), "must be > 0");
   ConfigCheck(priority_eta >= 0 && priority_eta <= 1, "priority_eta", Str(priority_eta), "must be in [0, 1]");

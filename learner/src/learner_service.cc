@@ -14,6 +14,7 @@
 #include "trackgym/common/process_status.h"
 #include "trackgym/learner/batch_builder.h"
 #include "trackgym/policy/network_weights.h"
+#include "trackgym/policy/precision.h"
 #include "trackgym/policy/weights_message.h"
 
 namespace trackgym::learner {
@@ -26,6 +27,18 @@ constexpr char kCheckpointMarker[] = "MANIFEST";  // R2d2Learner::SaveCheckpoint
 constexpr int kSuccessWindow = 100;                // episodes in the reported success rate
 
 double Seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Says which precision the passes run in; an explicit bfloat16 the CPU only
+// emulates is honoured but warned about, since it costs most of the run.
+void ReportPrecision(const std::string& precision) {
+  const bool native = policy::CpuHasNativeBfloat16();
+  if (precision == "bfloat16" && !native) {
+    spdlog::warn("learner.precision is bfloat16 but this CPU has no native bfloat16 (AVX512-BF16 or AMX-BF16): "
+                 "the network passes run an order of magnitude slower than in float32; set auto or float32");
+  }
+  spdlog::info("learner: network passes in {} (learner.precision {})", policy::ResolvePrecision(precision, native),
+               precision);
+}
 
 // What a resumed run needs besides the learner checkpoint.
 struct TrainingState {
@@ -51,6 +64,7 @@ LearnerService::LearnerService(const TrackGymConfig& config, std::string run_dir
       curriculum_(config.training.curriculum, config.env.curriculum.level, config.env.curriculum.max_level),
       weights_dtype_(config.training.weights_dtype == "float16" ? BlobDtype::kFloat16 : BlobDtype::kFloat32),
       learning_rate_(config.learner.LearningRateAt(0)) {
+  ReportPrecision(config.learner.precision);
   fs::create_directories(checkpoint_dir_);
   if (!resume || !Resume()) InitialWeights();
   metrics_.emplace(run_dir_ + "/metrics.jsonl");

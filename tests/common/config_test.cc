@@ -197,6 +197,16 @@ TEST_F(ConfigTest, ValidateNamesKeyValueAndFile) {
   EXPECT_EQ(LoadError("transport:\n  shm_segment_mb: 0\n").key(), "transport.shm_segment_mb");
 }
 
+TEST_F(ConfigTest, PrecisionIsAutoFloat32OrBfloat16) {
+  const ConfigError e = LoadError("learner:\n  precision: float16\n");
+  EXPECT_EQ(e.key(), "learner.precision");
+  EXPECT_EQ(e.value(), "float16");
+  for (const char* precision : {"auto", "float32", "bfloat16"}) {
+    EXPECT_EQ(LoadConfig<TrackGymConfig>(Write(std::string("learner: {precision: ") + precision + "}\n")).learner.precision,
+              precision);
+  }
+}
+
 // A partition name with '*' would be a pattern matching every run.
 TEST_F(ConfigTest, ARunIdThatWouldMatchOtherRunsIsRefused) {
   EXPECT_EQ(LoadError("transport:\n  run_id: \"run-*\"\n").key(), "transport.run_id");

@@ -41,9 +41,10 @@ struct LearningConfig {
   // online weights either way.
   double policy_averaging = 0;
   int threads = 2;                  // LibTorch intra-op threads for learning
-  // Network passes in "float32", or "bfloat16" (CPU autocast: convolutions,
+  // Network passes in "float32", "bfloat16" (CPU autocast: convolutions,
   // LSTM and linear layers in bfloat16; parameters, optimizer and loss in
-  // float32).
+  // float32), or "auto": bfloat16 where the CPU has it natively, else float32
+  // (policy/precision.h).
   std::string precision = "float32";
   uint64_t seed = 1;                // network initialisation
 
