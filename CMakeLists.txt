@@ -50,6 +50,7 @@ add_subdirectory(policy)
 add_subdirectory(actor)
 add_subdirectory(learner)
 add_subdirectory(replay_server)
+add_subdirectory(run)
 add_subdirectory(configs)
 add_subdirectory(launcher)
 # find_package(TrackGym): TrackGym::core and TrackGym::sim (the environment).

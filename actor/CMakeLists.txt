@@ -16,7 +16,7 @@ add_library(trackgym_actor STATIC
   src/sequence_builder.cc
   src/weights_follower.cc)
 target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_policy trackgym_config)
+target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_learner_config trackgym_policy)
 trackgym_strict_warnings(trackgym_actor)
 
 # The actor process's service, over an ActorLink (DDS or a test's).
@@ -25,6 +25,6 @@ target_link_libraries(trackgym_actor_service PUBLIC trackgym_actor)
 trackgym_strict_warnings(trackgym_actor_service)
 
 add_executable(trackgym-actor tools/trackgym_actor_main.cc)
-target_link_libraries(trackgym-actor PRIVATE trackgym_actor_service CLI11::CLI11)
+target_link_libraries(trackgym-actor PRIVATE trackgym_actor_service trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(trackgym-actor)
 install(TARGETS trackgym-actor RUNTIME DESTINATION bin)

@@ -9,7 +9,7 @@ trackgym_strict_warnings(sim_steps)
 
 add_executable(learner_updates learner_updates.cc)
 target_compile_definitions(learner_updates PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(learner_updates PRIVATE trackgym_learning trackgym_config CLI11::CLI11)
+target_link_libraries(learner_updates PRIVATE trackgym_learning trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(learner_updates)
 
 add_executable(replay_table replay_table.cc)
@@ -25,5 +25,5 @@ add_dependencies(replay_ingest dds_throughput trackgym-replay)
 trackgym_strict_warnings(replay_ingest)
 
 add_executable(actor_steps actor_steps.cc)
-target_link_libraries(actor_steps PRIVATE trackgym_actor trackgym_config CLI11::CLI11)
+target_link_libraries(actor_steps PRIVATE trackgym_actor trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(actor_steps)

@@ -14,7 +14,7 @@
 
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 int main(int argc, char** argv) {
   std::string config_path = "configs/basic.yaml";
@@ -26,9 +26,9 @@ int main(int argc, char** argv) {
   cli.add_option("--epsilon", epsilon)->check(CLI::Range(0.0, 1.0));
   CLI11_PARSE(cli, argc, argv);
   using namespace trackgym;
-  const auto config = LoadConfig<TrackGymConfig>(config_path, {});
+  const auto config = LoadConfig<run::RunConfig>(config_path, {});
   torch::set_num_threads(1);
-  actor::EpisodeRunner runner(config, 0, 1);
+  actor::EpisodeRunner runner(run::EpisodeSections(config), 0, 1);
   size_t sequences = 0;
   actor::EpisodeHooks hooks;
   hooks.publish = [&](std::vector<msg::Sequence>&& completed) {

@@ -25,7 +25,7 @@
 
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/memory_reuse.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/policy/acting_policy.h"
 #include "trackgym/policy/precision.h"
 #include "trackgym/policy/precision_scope.h"
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--basic-only", basic_only, "only the config's row");
   CLI11_PARSE(cli, argc, argv);
 
-  const auto run = trackgym::LoadConfig<trackgym::TrackGymConfig>(config_path, {});
+  const auto run = trackgym::LoadConfig<trackgym::run::RunConfig>(config_path, {});
   if (sequence == 0) sequence = run.actor.sequence_length;
   if (burn_in < 0) burn_in = run.learner.burn_in;
   std::vector<Row> rows{{"basic", run.model, run.learner}};

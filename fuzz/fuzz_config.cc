@@ -8,7 +8,7 @@
 #include "scratch_dir.h"
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = trackgym::fuzz::ScratchDir() + "/run.yaml";
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    (void)trackgym::LoadConfig<trackgym::TrackGymConfig>(path);
+    (void)trackgym::LoadConfig<trackgym::run::RunConfig>(path);
   } catch (const trackgym::ConfigError&) {
   }
   return 0;

@@ -11,7 +11,7 @@
 
 #include "sample_messages.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/replay/experience_log.h"
 #include "trackgym/replay/table.h"
 
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   WriteMessage(messages, 6, MakeCurriculum(1, 7));
   WriteMessage(messages, 7, MakeProcessStatus(1, 8));
 
-  WriteFile(root / "fuzz_config" / "defaults.yaml", ConfigToYaml(TrackGymConfig{}));
+  WriteFile(root / "fuzz_config" / "defaults.yaml", ConfigToYaml(run::RunConfig{}));
 
   const fs::path scratch = fs::temp_directory_path() / ("trackgym-seed-corpus-" + std::to_string(::getpid()));
   {

@@ -26,7 +26,7 @@ add_library(trackgym_launcher STATIC
   src/train_cluster.cc
   src/train_run.cc)
 target_include_directories(trackgym_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(trackgym_launcher PUBLIC trackgym_transport trackgym_actor trackgym_learning trackgym_sim_video trackgym_config trackgym_replay ${OpenCV_LIBS})
+target_link_libraries(trackgym_launcher PUBLIC trackgym_transport trackgym_actor trackgym_learning trackgym_sim_video trackgym_run trackgym_replay ${OpenCV_LIBS})
 trackgym_strict_warnings(trackgym_launcher)
 
 add_executable(trackgym tools/trackgym_main.cc)

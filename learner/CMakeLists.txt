@@ -20,10 +20,10 @@ trackgym_strict_warnings(trackgym_learning)
 
 # The learner process's service, over a LearnerLink (DDS or a test's).
 add_library(trackgym_learner_service STATIC src/dds_learner_link.cc src/learner_service.cc)
-target_link_libraries(trackgym_learner_service PUBLIC trackgym_learning trackgym_config)
+target_link_libraries(trackgym_learner_service PUBLIC trackgym_learning trackgym_transport)
 trackgym_strict_warnings(trackgym_learner_service)
 
 add_executable(trackgym-learner tools/trackgym_learner_main.cc)
-target_link_libraries(trackgym-learner PRIVATE trackgym_learner_service CLI11::CLI11)
+target_link_libraries(trackgym-learner PRIVATE trackgym_learner_service trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(trackgym-learner)
 install(TARGETS trackgym-learner RUNTIME DESTINATION bin)

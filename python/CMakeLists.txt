@@ -13,7 +13,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 set(TRACKGYM_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "where the trackgym package is assembled")
 pybind11_add_module(_trackgym src/trackgym_module.cc)
-target_link_libraries(_trackgym PRIVATE trackgym_config trackgym_sim_video trackgym_actor trackgym_learning trackgym_launcher)
+target_link_libraries(_trackgym PRIVATE trackgym_run trackgym_sim_video trackgym_actor trackgym_learning trackgym_launcher)
 trackgym_strict_warnings(_trackgym)
 set_target_properties(_trackgym PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TRACKGYM_PYTHON_DIR}/trackgym)
 file(GLOB TRACKGYM_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/trackgym/*.py)

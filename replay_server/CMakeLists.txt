@@ -21,7 +21,7 @@ target_link_libraries(trackgym_replay PUBLIC trackgym_replay_config trackgym_tra
 trackgym_strict_warnings(trackgym_replay)
 
 add_executable(trackgym-replay tools/trackgym_replay_main.cc)
-target_link_libraries(trackgym-replay PRIVATE trackgym_replay trackgym_config CLI11::CLI11)
+target_link_libraries(trackgym-replay PRIVATE trackgym_replay trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(trackgym-replay)
 install(TARGETS trackgym-replay RUNTIME DESTINATION bin)
 

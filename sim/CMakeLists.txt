@@ -35,6 +35,6 @@ trackgym_strict_warnings(trackgym_sim_video)
 
 # The tool reads a whole run config (presets hold every section).
 add_executable(trackgym-sim tools/trackgym_sim_main.cc)
-target_link_libraries(trackgym-sim PRIVATE trackgym_sim_video trackgym_config CLI11::CLI11)
+target_link_libraries(trackgym-sim PRIVATE trackgym_sim_video trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(trackgym-sim)
 install(TARGETS trackgym-sim RUNTIME DESTINATION bin)

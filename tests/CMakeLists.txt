@@ -26,7 +26,7 @@ add_executable(common_tests
   common/frame_codec_test.cc
   common/message_validation_test.cc
   common/record_file_test.cc)
-target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_config GTest::gtest_main)
+target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_run GTest::gtest_main)
 target_compile_definitions(common_tests PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 trackgym_strict_warnings(common_tests)
 gtest_discover_tests(common_tests TEST_PREFIX "common." DISCOVERY_TIMEOUT 60)
@@ -71,7 +71,7 @@ add_executable(learner_tests
   learner/memory_task_test.cc
   learner/targets_test.cc)
 target_include_directories(learner_tests PRIVATE learner policy)
-target_link_libraries(learner_tests PRIVATE trackgym_test_support trackgym_learner_service GTest::gtest_main)
+target_link_libraries(learner_tests PRIVATE trackgym_test_support trackgym_learner_service trackgym_run GTest::gtest_main)
 trackgym_strict_warnings(learner_tests)
 gtest_discover_tests(learner_tests TEST_PREFIX "learner." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 
@@ -121,7 +121,7 @@ gtest_discover_tests(experience_publisher_tests TEST_PREFIX "dds." DISCOVERY_TIM
 # Actor pieces: sequences, exploration, actor/learner input parity (no DDS).
 add_executable(actor_tests actor/actor_parts_test.cc actor/actor_service_test.cc actor/episode_runner_test.cc
   actor/sequence_builder_test.cc)
-target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor_service trackgym_learning GTest::gtest_main)
+target_link_libraries(actor_tests PRIVATE trackgym_test_support trackgym_actor_service trackgym_learning trackgym_run GTest::gtest_main)
 trackgym_strict_warnings(actor_tests)
 gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
 

@@ -27,7 +27,7 @@ uint64_t FirstEpisodeId() {
 
 }  // namespace
 
-ActorService::ActorService(const TrackGymConfig& config, ActorServiceOptions options, ActorLink* link)
+ActorService::ActorService(const EpisodeConfig& config, ActorServiceOptions options, ActorLink* link)
     : config_(config),
       options_(options),
       instance_("actor-" + std::to_string(options.actor_id)),

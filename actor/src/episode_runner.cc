@@ -19,7 +19,7 @@ FlatState Flatten(const policy::RecurrentState& state) {
   return flat;
 }
 
-SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const policy::ModelConfig& model, int actor_id) {
+SequenceBuilderConfig BuilderConfig(const EpisodeConfig& config, const policy::ModelConfig& model, int actor_id) {
   SequenceBuilderConfig b;
   b.actor_id = static_cast<uint32_t>(actor_id);
   b.length = config.actor.sequence_length;
@@ -34,15 +34,8 @@ SequenceBuilderConfig BuilderConfig(const TrackGymConfig& config, const policy::
 
 }  // namespace
 
-policy::ModelConfig ActingModel(const TrackGymConfig& config) {
-  policy::ModelConfig model = config.model;
-  learner::LearningConfig learning = config.learner;
-  learner::ApplyAlgorithmPreset(&learning, &model);
-  return model;
-}
-
-EpisodeRunner::EpisodeRunner(const TrackGymConfig& config, int actor_id, uint64_t policy_seed)
-    : model_(ActingModel(config)),
+EpisodeRunner::EpisodeRunner(const EpisodeConfig& config, int actor_id, uint64_t policy_seed)
+    : model_(learner::AlgorithmModel(config.model, config.learner)),
       env_(config.env),
       policy_(model_, policy_seed, config.actor.exploration_options()),
       encoder_(config.env.camera.max_depth, model_.use_rgb, config.actor.zstd_level),

@@ -22,19 +22,19 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/dds_participant.h"
 #include "trackgym/common/memory_reuse.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::actor {
 namespace {
 
 class ActorApp : public Application {
  public:
-  ActorApp(const TrackGymConfig& config, ActorServiceOptions options)
+  ActorApp(const run::RunConfig& config, ActorServiceOptions options)
       : participant_(std::make_shared<DdsParticipant>(config.transport,
                                                       "trackgym-actor-" + std::to_string(options.actor_id),
                                                       SecurityRole::kActor)),
         link_(participant_),
-        service_(config, options, &link_) {}
+        service_(run::EpisodeSections(config), options, &link_) {}
 
   int run() override { return service_.Run(stop_); }
   void stop() override { stop_.Stop(); }
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   }
   return trackgym::RunMain("trackgym-actor", [&] {
     if (!discovery.empty()) overrides.push_back("transport.discovery_server=" + discovery);
-    const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
+    const auto config = trackgym::LoadConfigOrDefaults<trackgym::run::RunConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-actor-" + std::to_string(options.actor_id));
     torch::set_num_threads(1);
     trackgym::actor::ActorApp app(config, options);

@@ -59,7 +59,7 @@ Status StageCheckpoint(const std::string& checkpoint, const std::string& staging
 
 }  // namespace
 
-CheckpointEvaluator::CheckpointEvaluator(const TrackGymConfig& config, std::string run_dir)
+CheckpointEvaluator::CheckpointEvaluator(const run::RunConfig& config, std::string run_dir)
     : config_(config), run_dir_(std::move(run_dir)) {
   if (!fs::is_directory(run_dir_)) throw std::runtime_error("no run directory " + run_dir_);
   // What an evaluator killed mid-evaluation left.
@@ -121,7 +121,7 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   if (update <= last_update_) return Status::NotFound("no new checkpoint");
   const std::string staging = run_dir_ + "/" + kStagingPrefix + std::to_string(update);
   if (Status s = StageCheckpoint(newest, staging); !s.ok()) return s;
-  const policy::ModelConfig model = actor::ActingModel(config_);
+  const policy::ModelConfig model = run::ActingModel(config_);
   learner::LoadedPolicy loaded;
   if (Status s = learner::LoadPolicy(staging, model, config_.training.evaluation.seed, &loaded); !s.ok()) {
     fs::remove_all(staging);

@@ -7,7 +7,7 @@
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/preset_path.h"
+#include "trackgym/run/preset_path.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/launcher/policy_evaluation.h"
 #include "trackgym/learner/load_policy.h"
@@ -20,24 +20,24 @@ namespace {
 // and the level its checkpoints are judged on — flown by the run's agent:
 // its drone, controller, actions, camera (the network's input) and reward
 // (so that returns compare with the run's own).
-void UseTaskOf(const TrackGymConfig& preset, TrackGymConfig* run) {
-  run->env.scene = preset.env.scene;
-  run->env.target = preset.env.target;
-  run->env.curriculum = preset.env.curriculum;
-  run->env.max_steps = preset.env.max_steps;
-  run->env.geofence = preset.env.geofence;
-  run->env.start_altitude = preset.env.start_altitude;
-  run->training.evaluation.level = preset.training.evaluation.level;
+void UseTaskOf(const run::RunConfig& preset, run::RunConfig* evaluated) {
+  evaluated->env.scene = preset.env.scene;
+  evaluated->env.target = preset.env.target;
+  evaluated->env.curriculum = preset.env.curriculum;
+  evaluated->env.max_steps = preset.env.max_steps;
+  evaluated->env.geofence = preset.env.geofence;
+  evaluated->env.start_altitude = preset.env.start_altitude;
+  evaluated->training.evaluation.level = preset.training.evaluation.level;
 }
 
 }  // namespace
 
 EvalCommand::EvalCommand(const EvalOptions& options)
     : options_(options), checkpoint_(ResolveCheckpoint(options.checkpoint)) {
-  config_ = LoadConfig<TrackGymConfig>(
+  config_ = LoadConfig<run::RunConfig>(
       options.config_path.empty() ? FindRunConfig(checkpoint_) : options.config_path, options.overrides);
   if (!options.env.empty()) {
-    UseTaskOf(LoadConfig<TrackGymConfig>(ResolvePreset(options.env, "--env"), options.overrides), &config_);
+    UseTaskOf(LoadConfig<run::RunConfig>(run::ResolvePreset(options.env, "--env"), options.overrides), &config_);
   }
   config_.env = EvaluationEnv(config_);
   if (options.level >= 0) config_.env.curriculum.level = std::min(options.level, config_.env.curriculum.max_level);
@@ -46,7 +46,7 @@ EvalCommand::EvalCommand(const EvalOptions& options)
 int EvalCommand::run() {
   learner::LoadedPolicy policy;
   const auto load = [&](const std::string& path) {
-    return learner::LoadPolicy(path, actor::ActingModel(config_), options_.seed, &policy);
+    return learner::LoadPolicy(path, run::ActingModel(config_), options_.seed, &policy);
   };
   const std::string dir = CheckpointDirOf(options_.checkpoint);
   Status loaded;
@@ -69,7 +69,7 @@ int EvalCommand::run() {
   evaluation.epsilon = options_.epsilon;
   evaluation.record_dir = options_.record;
   evaluation.record_frames = options_.frames;
-  const EvaluationResult r = EvaluatePolicy(config_.env, actor::ActingModel(config_), policy.policy.get(), evaluation,
+  const EvaluationResult r = EvaluatePolicy(config_.env, run::ActingModel(config_), policy.policy.get(), evaluation,
                                             [this] { return !stop_.stopped(); });
   if (r.episodes == 0) return 1;
   std::printf("checkpoint %s (update %lld), %s scene, curriculum level %d, %d episodes, epsilon %.2f\n",

@@ -146,7 +146,7 @@ int ExperimentRunner::Train(const GridRun& run) {
         return kFailed;
       }
     }
-    const TrackGymConfig config = ExperimentRunConfig(spec_, *run.method, *run.stage, run.seed, init_from);
+    const run::RunConfig config = ExperimentRunConfig(spec_, *run.method, *run.stage, run.seed, init_from);
     const std::string config_path = fs::path(run.dir).parent_path().string() + "/" + run.stage->name + ".yaml";
     fs::create_directories(fs::path(run.dir).parent_path());
     if (Status s = ReplaceFileAtomically(config_path, ConfigToYaml(config)); !s.ok()) {
@@ -218,7 +218,7 @@ int ExperimentRunner::WaitFor(int pid) {
 }
 
 int ExperimentRunner::Evaluate(const GridRun& run) {
-  const TrackGymConfig config = LoadConfig<TrackGymConfig>(run.dir + "/config.yaml");
+  const run::RunConfig config = LoadConfig<run::RunConfig>(run.dir + "/config.yaml");
   EvaluationOptions options;
   options.episodes = spec_.evaluation.episodes;
   options.seed = spec_.evaluation.seed;
@@ -228,12 +228,12 @@ int ExperimentRunner::Evaluate(const GridRun& run) {
     MarkEvaluation m;
     m.episodes = episodes;
     learner::LoadedPolicy policy;
-    if (Status s = learner::LoadPolicy(checkpoint, actor::ActingModel(config), options.seed, &policy); !s.ok()) {
+    if (Status s = learner::LoadPolicy(checkpoint, run::ActingModel(config), options.seed, &policy); !s.ok()) {
       std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
       return kFailed;
     }
     m.update = policy.updates;
-    m.result = EvaluatePolicy(EvaluationEnv(config), actor::ActingModel(config), policy.policy.get(), options,
+    m.result = EvaluatePolicy(EvaluationEnv(config), run::ActingModel(config), policy.policy.get(), options,
                               [this] { return !stop_; });
     if (stop_) return kStopped;
     std::printf("[experiment] %s, seed %llu, %s at %lld episodes: success %.0f%%, reward %.1f\n",

@@ -110,9 +110,9 @@ ExperimentSpec LoadExperimentSpec(const std::string& path) {
   return spec;
 }
 
-TrackGymConfig ExperimentRunConfig(const ExperimentSpec& spec, const ExperimentMethod& method,
+run::RunConfig ExperimentRunConfig(const ExperimentSpec& spec, const ExperimentMethod& method,
                                    const ExperimentStage& stage, uint64_t seed, const std::string& init_from) {
-  TrackGymConfig config;
+  run::RunConfig config;
   ApplyConfigFile(stage.config, &config);
   if (!method.config.empty()) ApplyConfigFile(method.config, &config);
   ApplyOverrides(method.set, &config);

@@ -15,7 +15,7 @@
 #include "trackgym/common/host_port.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/common/run_directory_lock.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/launcher/actor_slots.h"
 #include "trackgym/launcher/cluster_progress.h"
 #include "trackgym/launcher/duration.h"
@@ -96,7 +96,7 @@ int JoinedActors::run() {
 std::string JoinedActors::WriteRunConfig(const msg::RunInvitation& invitation, const std::string& dir) const {
   const std::string received = dir + "/config.received.yaml";
   WriteFileAtomically(received, invitation.config_yaml());
-  const auto config = LoadConfig<TrackGymConfig>(received, {"transport.discovery_server=" + discovery_server_});
+  const auto config = LoadConfig<run::RunConfig>(received, {"transport.discovery_server=" + discovery_server_});
   if (config.transport.run_id != invitation.run_id()) {
     throw std::runtime_error("run " + invitation.run_id() + " sent a config of run '" + config.transport.run_id + "'");
   }

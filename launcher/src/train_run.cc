@@ -11,7 +11,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/security_files.h"
-#include "trackgym/config/preset_path.h"
+#include "trackgym/run/preset_path.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/replay/experience_log.h"
@@ -59,7 +59,7 @@ TrainRun PrepareTrainRun(const TrainOptions& options) {
     if (!fs::exists(run.dir + "/config.yaml")) {
       throw std::runtime_error("--resume " + run.dir + ": no config.yaml there (not a run directory)");
     }
-    run.config = LoadConfig<TrackGymConfig>(run.dir + "/config.yaml", CommandLineOverrides(options));
+    run.config = LoadConfig<run::RunConfig>(run.dir + "/config.yaml", CommandLineOverrides(options));
     if (NewestCheckpoint(run.dir + "/checkpoints", "MANIFEST").empty()) {
       spdlog::warn("--resume {}: no complete learner checkpoint there; the learner starts from update 0", run.dir);
     }
@@ -68,7 +68,7 @@ TrainRun PrepareTrainRun(const TrainOptions& options) {
     if (fs::exists(run.dir + "/config.yaml")) {
       throw std::runtime_error(run.dir + " already holds a run; continue it with --resume " + run.dir);
     }
-    run.config = LoadConfig<TrackGymConfig>(ResolvePreset(options.config_path, "--config"), CommandLineOverrides(options));
+    run.config = LoadConfig<run::RunConfig>(run::ResolvePreset(options.config_path, "--config"), CommandLineOverrides(options));
     if (!run.config.training.init_from.empty()) {
       // Refused here, before anything starts, rather than by the learner later.
       learner::R2d2Learner probe(run.config.model, run.config.learner);
@@ -79,7 +79,7 @@ TrainRun PrepareTrainRun(const TrainOptions& options) {
   }
   fs::create_directories(run.dir);
   if (Status s = RunDirectoryLock::Acquire(run.dir, &run.lock); !s.ok()) throw std::runtime_error(s.message());
-  TrackGymConfig& config = run.config;
+  run::RunConfig& config = run.config;
   if (options.secure && config.transport.security.dir.empty()) {
     const std::string dir = fs::absolute(run.dir + "/security").lexically_normal().string();
     if (!fs::exists(dir + "/ca.cert.pem")) CreateSecurityFiles(dir);

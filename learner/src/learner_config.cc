@@ -73,4 +73,9 @@ void ApplyAlgorithmPreset(LearningConfig* learning, policy::ModelConfig* model) 
   model->use_vector = true;
 }
 
+policy::ModelConfig AlgorithmModel(policy::ModelConfig model, LearningConfig learning) {
+  ApplyAlgorithmPreset(&learning, &model);
+  return model;
+}
+
 }  // namespace trackgym::learner

@@ -53,7 +53,7 @@ struct TrainingState {
 
 }  // namespace
 
-LearnerService::LearnerService(const TrackGymConfig& config, std::string run_dir, bool resume, LearnerLink* link,
+LearnerService::LearnerService(const LearnerServiceConfig& config, std::string run_dir, bool resume, LearnerLink* link,
                                LearnerServiceTiming timing)
     : config_(config),
       run_dir_(std::move(run_dir)),
@@ -61,7 +61,7 @@ LearnerService::LearnerService(const TrackGymConfig& config, std::string run_dir
       link_(link),
       timing_(timing),
       learner_(config.model, config.learner),
-      curriculum_(config.training.curriculum, config.env.curriculum.level, config.env.curriculum.max_level),
+      curriculum_(config.training.curriculum, config.curriculum_level, config.curriculum_max_level),
       weights_dtype_(config.training.weights_dtype == "float16" ? BlobDtype::kFloat16 : BlobDtype::kFloat32),
       learning_rate_(config.learner.LearningRateAt(0)) {
   ReportPrecision(config.learner.precision);
@@ -144,7 +144,7 @@ bool LearnerService::Resume() {
   if (fs::exists(state_file)) {
     const auto state = LoadConfig<TrainingState>(state_file, {});
     curriculum_ = CurriculumTracker(config_.training.curriculum, state.curriculum_level,
-                                    config_.env.curriculum.max_level, static_cast<uint64_t>(state.episodes));
+                                    config_.curriculum_max_level, static_cast<uint64_t>(state.episodes));
     episodes_ = state.episodes;
   }
   spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_.updates(),
@@ -181,7 +181,7 @@ void LearnerService::RequestBatches(uint32_t credits) {
 
 void LearnerService::Train(const msg::SampleBatch& batch) {
   TrainingBatch training;
-  if (Status s = BuildTrainingBatch(batch, learner_.model_config(), config_.actor.sequence_length, &training);
+  if (Status s = BuildTrainingBatch(batch, learner_.model_config(), config_.sequence_length, &training);
       !s.ok()) {
     ++bad_batches_;
     spdlog::error("dropped a batch: {}", s.ToString());

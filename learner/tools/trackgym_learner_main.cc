@@ -24,7 +24,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/dds_participant.h"
 #include "trackgym/common/memory_reuse.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/learner/dds_learner_link.h"
 #include "trackgym/learner/learner_service.h"
 
@@ -33,10 +33,10 @@ namespace {
 
 class LearnerApp : public Application {
  public:
-  LearnerApp(const TrackGymConfig& config, const std::string& run_dir, bool resume)
+  LearnerApp(const run::RunConfig& config, const std::string& run_dir, bool resume)
       : participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-learner", SecurityRole::kLearner)),
         link_(participant_, config.training.prefetch_batches),
-        service_(config, run_dir, resume, &link_) {}
+        service_(run::LearnerSections(config), run_dir, resume, &link_) {}
 
   int run() override { return service_.Run(stop_); }
   void stop() override { stop_.Stop(); }
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--resume", resume, "continue from the newest checkpoint in RUN_DIR/checkpoints");
   CLI11_PARSE(cli, argc, argv);
   return trackgym::RunMain("trackgym-learner", [&] {
-    const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
+    const auto config = trackgym::LoadConfigOrDefaults<trackgym::run::RunConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-learner");
     torch::set_num_threads(config.learner.threads);
     torch::manual_seed(config.learner.seed);  // the networks' initial weights

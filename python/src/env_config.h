@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/preset_path.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/preset_path.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/sim/drone_env.h"
 
 namespace trackgym::python {
@@ -19,7 +19,7 @@ namespace trackgym::python {
 namespace py = pybind11;
 
 inline sim::EnvConfig LoadEnvConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  return LoadConfigOrDefaults<TrackGymConfig>(path.empty() ? "" : ResolvePreset(path, "config"), overrides).env;
+  return LoadConfigOrDefaults<run::RunConfig>(path.empty() ? "" : run::ResolvePreset(path, "config"), overrides).env;
 }
 
 // What Python needs of a config to describe its spaces.

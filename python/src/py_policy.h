@@ -14,8 +14,8 @@
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/preset_path.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/preset_path.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/learner/load_policy.h"
 
@@ -37,9 +37,9 @@ class PyPolicy {
   PyPolicy(const std::string& checkpoint, const std::string& config, const std::vector<std::string>& overrides,
            uint64_t seed)
       : checkpoint_(launcher::ResolveCheckpoint(checkpoint)),
-        config_(LoadConfig<TrackGymConfig>(
-            config.empty() ? launcher::FindRunConfig(checkpoint_) : ResolvePreset(config, "config"), overrides)),
-        model_(actor::ActingModel(config_)),
+        config_(LoadConfig<run::RunConfig>(
+            config.empty() ? launcher::FindRunConfig(checkpoint_) : run::ResolvePreset(config, "config"), overrides)),
+        model_(run::ActingModel(config_)),
         encoder_(config_.env.camera.max_depth, model_.use_rgb, 1) {
     if (Status s = learner::LoadPolicy(checkpoint_, model_, seed, &loaded_); !s.ok()) {
       throw std::runtime_error(checkpoint_ + ": " + s.ToString());
@@ -113,7 +113,7 @@ class PyPolicy {
   }
 
   std::string checkpoint_;
-  TrackGymConfig config_;
+  run::RunConfig config_;
   policy::ModelConfig model_;
   actor::ObservationEncoder encoder_;
   learner::LoadedPolicy loaded_;

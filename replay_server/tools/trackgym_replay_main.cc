@@ -15,7 +15,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/memory_reuse.h"
 #include "trackgym/common/message_validation.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/replay/replay_service.h"
 
 namespace trackgym::replay {
@@ -23,7 +23,7 @@ namespace {
 
 class ReplayApp : public Application {
  public:
-  ReplayApp(const TrackGymConfig& config, bool restore, const std::string& preload)
+  ReplayApp(const run::RunConfig& config, bool restore, const std::string& preload)
       : table_(config.replay.table),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-replay", SecurityRole::kReplay)) {
     if (restore) {
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   cli.add_option("--preload", preload, "warm start: insert every sequence of this experience log");
   CLI11_PARSE(cli, argc, argv);
   return trackgym::RunMain("trackgym-replay", [&] {
-    const auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(config_path, overrides);
+    const auto config = trackgym::LoadConfigOrDefaults<trackgym::run::RunConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-replay");
     trackgym::replay::ReplayApp app(config, restore, preload);
     return trackgym::RunUntilShutdownSignal(app);

@@ -14,8 +14,8 @@
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/preset_path.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/preset_path.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/sim/drone_env.h"
 #include "trackgym/sim/episode_recorder.h"
 #include "trackgym/sim/scripted_pursuit.h"
@@ -37,7 +37,7 @@ struct Options {
 
 class SimApp : public Application {
  public:
-  SimApp(const TrackGymConfig& config, const Options& options)
+  SimApp(const run::RunConfig& config, const Options& options)
       : config_(config), options_(options), env_(config.env), rng_(options.seed) {}
 
   int run() override {
@@ -98,7 +98,7 @@ class SimApp : public Application {
     return summary;
   }
 
-  TrackGymConfig config_;
+  run::RunConfig config_;
   Options options_;
   DroneEnv env_;
   std::mt19937_64 rng_;
@@ -128,8 +128,8 @@ int main(int argc, char** argv) {
   cli.add_option("--scale", o.scale, "image upscaling in outputs")->check(CLI::Range(1, 16));
   CLI11_PARSE(cli, argc, argv);
   return trackgym::RunMain("trackgym-sim", [&] {
-    auto config = trackgym::LoadConfigOrDefaults<trackgym::TrackGymConfig>(
-        o.config_path.empty() ? "" : trackgym::ResolvePreset(o.config_path, "--config"), o.overrides);
+    auto config = trackgym::LoadConfigOrDefaults<trackgym::run::RunConfig>(
+        o.config_path.empty() ? "" : trackgym::run::ResolvePreset(o.config_path, "--config"), o.overrides);
     if (level >= 0) config.env.curriculum.level = std::min(level, config.env.curriculum.max_level);
     trackgym::InitLogging(config.logging, "trackgym-sim");
     trackgym::sim::SimApp app(config, o);

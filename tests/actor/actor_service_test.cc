@@ -18,6 +18,7 @@
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/policy/q_network.h"
 #include "trackgym/policy/weights_message.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::actor {
 namespace {
@@ -111,8 +112,8 @@ class InProcessLink : public ActorLink {
   int publish_calls_ = 0;
 };
 
-TrackGymConfig TinyConfig() {
-  TrackGymConfig c = testing::TinyConfig();
+run::RunConfig TinyConfig() {
+  run::RunConfig c = testing::TinyConfig();
   c.actor.wait_for_weights_s = 0.3;
   c.actor.status_period_s = 0.05;
   c.Validate();
@@ -158,11 +159,11 @@ class ActorServiceTest : public testing::TrackGymTest {
 };
 
 TEST_F(ActorServiceTest, PlaysItsEpisodesWithTheNewestWeightsAndReportsEach) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   InProcessLink link;
   link.Feed(WeightsOf(ActingModel(config), 7, 3));
   link.Feed(WeightsOf(ActingModel(config), 7, 5));
-  ActorService service(config, Options(1, 2, 3), &link);
+  ActorService service(run::EpisodeSections(config), Options(1, 2, 3), &link);
   RunToTheEnd(service);
 
   const auto results = link.results();
@@ -207,7 +208,7 @@ TEST_F(ActorServiceTest, PlaysItsEpisodesWithTheNewestWeightsAndReportsEach) {
 // Within one learner only a higher version replaces the weights acted with;
 // a restarted learner's versions start lower and replace them all the same.
 TEST_F(ActorServiceTest, IgnoresOlderWeightsOfItsLearnerAndTakesAnyOfANewOne) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   const policy::ModelConfig model = ActingModel(config);
   InProcessLink link;
   link.Feed(WeightsOf(model, 7, 5));
@@ -215,7 +216,7 @@ TEST_F(ActorServiceTest, IgnoresOlderWeightsOfItsLearnerAndTakesAnyOfANewOne) {
     if (r.weights_version() == 5 && link.results().size() == 1) link.Feed(WeightsOf(model, 7, 4));
     if (link.results().size() == 2) link.Feed(WeightsOf(model, 8, 2));
   };
-  ActorService service(config, Options(0, 1, 3), &link);
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 3), &link);
   RunToTheEnd(service);
 
   const auto results = link.results();
@@ -230,13 +231,13 @@ TEST_F(ActorServiceTest, RefusesWeightsThatDoNotFitItsNetworkAndActsWithoutThem)
   ExpectLogContaining("refused weights version 9");
   ExpectLogContaining("no weights within");
   ExpectLogContaining("no replay server acknowledges experience");
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   policy::ModelConfig other = ActingModel(config);
   other.lstm_size = 8;
   InProcessLink link;
   link.replay_server = false;
   link.Feed(WeightsOf(other, 7, 9));
-  ActorService service(config, Options(0, 1, 1), &link);
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 1), &link);
   RunToTheEnd(service);
 
   const auto results = link.results();
@@ -251,14 +252,14 @@ TEST_F(ActorServiceTest, RefusesWeightsThatDoNotFitItsNetworkAndActsWithoutThem)
 }
 
 TEST_F(ActorServiceTest, PlaysEachEpisodeAtTheCurriculumLevelPublishedBeforeIt) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   InProcessLink link;
   link.Feed(WeightsOf(ActingModel(config), 7, 1));
   link.Feed(Level(2));
   link.on_result = [&](const msg::EpisodeResult&) {
     if (link.results().size() == 1) link.Feed(Level(1));
   };
-  ActorService service(config, Options(0, 1, 2), &link);
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 2), &link);
   RunToTheEnd(service);
 
   const auto results = link.results();
@@ -271,12 +272,12 @@ TEST_F(ActorServiceTest, PlaysEachEpisodeAtTheCurriculumLevelPublishedBeforeIt) 
 // The replay server's flow control answers kTimeout while it has no room:
 // the sequence is offered again, never dropped.
 TEST_F(ActorServiceTest, OffersASequenceAgainWhileFlowControlHoldsItBack) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   InProcessLink link;
   link.Feed(WeightsOf(ActingModel(config), 7, 1));
   int calls = 0;
   link.publish_answer = [&] { return ++calls % 3 != 0 ? Status::Timeout("no room") : Status::Ok(); };
-  ActorService service(config, Options(0, 1, 2), &link);
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 2), &link);
   RunToTheEnd(service);
 
   const auto sequences = link.sequences();
@@ -289,14 +290,14 @@ TEST_F(ActorServiceTest, OffersASequenceAgainWhileFlowControlHoldsItBack) {
 }
 
 TEST_F(ActorServiceTest, StopsWhileHeldBackAndDropsTheUnfinishedEpisode) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   InProcessLink link;
   link.Feed(WeightsOf(ActingModel(config), 7, 1));
   link.publish_answer = [] {
     std::this_thread::sleep_for(20ms);
     return Status::Timeout("no room");
   };
-  ActorService service(config, Options(0, 1, 0), &link);
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 0), &link);
   StopToken stop;
   int exit_code = -1;
   std::thread runner([&] { exit_code = service.Run(stop); });
@@ -312,11 +313,11 @@ TEST_F(ActorServiceTest, StopsWhileHeldBackAndDropsTheUnfinishedEpisode) {
 
 TEST_F(ActorServiceTest, AFailingLinkEndsTheRunWithoutReportingTheEpisode) {
   ExpectLogContaining("the writer is gone");
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   InProcessLink link;
   link.Feed(WeightsOf(ActingModel(config), 7, 1));
   link.publish_answer = [] { return Status::Internal("the writer is gone"); };
-  ActorService service(config, Options(0, 1, 5), &link);
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 5), &link);
   RunToTheEnd(service);
   EXPECT_EQ(link.publish_calls(), 1);
   EXPECT_TRUE(link.results().empty());

@@ -11,12 +11,13 @@
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/actor/run_seeds.h"
 #include "trackgym/common/message_validation.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::actor {
 namespace {
 
-TrackGymConfig TinyConfig() {
-  TrackGymConfig c = testing::TinyConfig();
+run::RunConfig TinyConfig() {
+  run::RunConfig c = testing::TinyConfig();
   c.Validate();
   return c;
 }
@@ -24,8 +25,8 @@ TrackGymConfig TinyConfig() {
 using EpisodeRunnerTest = testing::TrackGymTest;
 
 TEST_F(EpisodeRunnerTest, EveryStepIsActedOnceAndItsSequencesCoverTheEpisode) {
-  const TrackGymConfig config = TinyConfig();
-  EpisodeRunner runner(config, 3, 11);
+  const run::RunConfig config = TinyConfig();
+  EpisodeRunner runner(run::EpisodeSections(config), 3, 11);
   int acts = 0;
   std::vector<msg::Sequence> sequences;
   EpisodeHooks hooks;
@@ -65,10 +66,10 @@ TEST_F(EpisodeRunnerTest, EveryStepIsActedOnceAndItsSequencesCoverTheEpisode) {
 // depth frames only and no LSTM state).
 TEST_F(EpisodeRunnerTest, EveryAlgorithmsSequencesFitItsRunsModelContract) {
   for (const char* algorithm : {"double_dueling", "dueling", "double", "dqn", "dqn_cnn"}) {
-    TrackGymConfig config = TinyConfig();
+    run::RunConfig config = TinyConfig();
     config.learner.algorithm = algorithm;
     config.Validate();
-    EpisodeRunner runner(config, 0, 1);
+    EpisodeRunner runner(run::EpisodeSections(config), 0, 1);
     std::vector<msg::Sequence> sequences;
     EpisodeHooks hooks;
     hooks.before_act = [] { return uint64_t{1}; };
@@ -85,7 +86,7 @@ TEST_F(EpisodeRunnerTest, EveryAlgorithmsSequencesFitItsRunsModelContract) {
 }
 
 TEST_F(EpisodeRunnerTest, HooksEndAnEpisodeEarly) {
-  EpisodeRunner runner(TinyConfig(), 0, 1);
+  EpisodeRunner runner(run::EpisodeSections(TinyConfig()), 0, 1);
   int steps = 0;
   EpisodeHooks stop_after_three;
   stop_after_three.keep_going = [&] { return ++steps < 3; };
@@ -102,8 +103,8 @@ TEST_F(EpisodeRunnerTest, HooksEndAnEpisodeEarly) {
 
 // Fraction of steps that repeat the previous step's action, over `episodes`
 // episodes acted at ε = 1.
-double RepeatedActionFraction(const TrackGymConfig& config, int episodes) {
-  EpisodeRunner runner(config, 0, 5);
+double RepeatedActionFraction(const run::RunConfig& config, int episodes) {
+  EpisodeRunner runner(run::EpisodeSections(config), 0, 5);
   int repeats = 0, pairs = 0;
   for (int e = 0; e < episodes; ++e) {
     std::map<uint32_t, int> actions;  // episode step -> action
@@ -124,7 +125,7 @@ double RepeatedActionFraction(const TrackGymConfig& config, int episodes) {
 }
 
 TEST_F(EpisodeRunnerTest, ExtendedExplorationHoldsRandomActions) {
-  TrackGymConfig config = TinyConfig();
+  run::RunConfig config = TinyConfig();
   EXPECT_NEAR(RepeatedActionFraction(config, 8), 1.0 / 6, 0.1) << "ε-greedy: independent draws";
   config.actor.exploration_max_duration = 10;
   config.actor.exploration_duration_exponent = 0.5;  // mean run 4.5 steps
@@ -133,9 +134,9 @@ TEST_F(EpisodeRunnerTest, ExtendedExplorationHoldsRandomActions) {
 
 // What actor `actor_id` of a run seeded `run_seed` does in its first
 // `episodes` episodes, as the actor process seeds them: every action and reward.
-std::vector<float> FirstEpisodes(const TrackGymConfig& config, uint64_t run_seed, int actor_id, int episodes) {
+std::vector<float> FirstEpisodes(const run::RunConfig& config, uint64_t run_seed, int actor_id, int episodes) {
   torch::manual_seed(run_seed);  // as the learner initialises the weights the actor receives
-  EpisodeRunner runner(config, actor_id, ExplorationSeed(run_seed, actor_id));
+  EpisodeRunner runner(run::EpisodeSections(config), actor_id, ExplorationSeed(run_seed, actor_id));
   std::vector<float> trace;
   for (int e = 0; e < episodes; ++e) {
     EpisodeHooks hooks;
@@ -155,7 +156,7 @@ std::vector<float> FirstEpisodes(const TrackGymConfig& config, uint64_t run_seed
 }
 
 TEST_F(EpisodeRunnerTest, TheSameRunSeedPlaysTheSameFirstEpisodes) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   const std::vector<float> first = FirstEpisodes(config, 7, 1, 2);
   EXPECT_FALSE(first.empty());
   EXPECT_EQ(FirstEpisodes(config, 7, 1, 2), first);

@@ -5,7 +5,7 @@
 
 #include "child_process.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym {
 namespace {
@@ -53,11 +53,11 @@ class ConfigTest : public ::testing::Test {
     return path;
   }
 
-  // Loads `text` as TrackGymConfig and returns the error it must raise.
+  // Loads `text` as run::RunConfig and returns the error it must raise.
   ConfigError LoadError(const std::string& text, const std::vector<std::string>& overrides = {}) {
     const std::string path = Write(text);
     try {
-      LoadConfig<TrackGymConfig>(path, overrides);
+      LoadConfig<run::RunConfig>(path, overrides);
     } catch (const ConfigError& e) {
       return e;
     }
@@ -70,14 +70,14 @@ class ConfigTest : public ::testing::Test {
 };
 
 TEST_F(ConfigTest, EmptyFileGivesDefaults) {
-  const auto config = LoadConfig<TrackGymConfig>(Write(""));
+  const auto config = LoadConfig<run::RunConfig>(Write(""));
   EXPECT_EQ(config.transport.domain_id, 0);
   EXPECT_EQ(config.transport.shm_segment_mb, 32);
   EXPECT_EQ(config.logging.level, "info");
 }
 
 TEST_F(ConfigTest, FileValuesOverrideDefaultsAndTheRestStay) {
-  const auto config = LoadConfig<TrackGymConfig>(
+  const auto config = LoadConfig<run::RunConfig>(
       Write("transport:\n  domain_id: 42\n  initial_peers: [10.0.0.2, hostb]\n"));
   EXPECT_EQ(config.transport.domain_id, 42);
   EXPECT_EQ(config.transport.initial_peers, (std::vector<std::string>{"10.0.0.2", "hostb"}));
@@ -108,22 +108,22 @@ TEST_F(ConfigTest, WriteThenReadGivesEqualConfig) {
 }
 
 TEST_F(ConfigTest, WrittenDefaultsOfTheRealConfigLoadBack) {
-  const TrackGymConfig defaults;
+  const run::RunConfig defaults;
   const std::string path = Write(ConfigToYaml(defaults));
-  EXPECT_EQ(ConfigToYaml(LoadConfig<TrackGymConfig>(path)), ConfigToYaml(defaults));
+  EXPECT_EQ(ConfigToYaml(LoadConfig<run::RunConfig>(path)), ConfigToYaml(defaults));
 }
 
 TEST_F(ConfigTest, ShippedPresetsLoad) {
   const std::string configs = std::string(TRACKGYM_SOURCE_DIR) + "/configs/";
-  const auto basic = LoadConfig<TrackGymConfig>(configs + "basic.yaml");
+  const auto basic = LoadConfig<run::RunConfig>(configs + "basic.yaml");
   for (const char* name : {"basic", "complex", "complex_indoor"}) {
-    const auto config = LoadConfig<TrackGymConfig>(configs + name + ".yaml");
+    const auto config = LoadConfig<run::RunConfig>(configs + name + ".yaml");
     EXPECT_EQ(config.env.scene.kind, name == std::string("basic") ? "basic" : "complex") << name;
     // One network and one way of learning, so that basic weights transfer as they are.
     EXPECT_EQ(ConfigToYaml(config.model), ConfigToYaml(basic.model)) << name;
     EXPECT_EQ(ConfigToYaml(config.learner), ConfigToYaml(basic.learner)) << name;
   }
-  EXPECT_EQ(LoadConfig<TrackGymConfig>(configs + "complex_indoor.yaml").env.scene.variant, "indoor");
+  EXPECT_EQ(LoadConfig<run::RunConfig>(configs + "complex_indoor.yaml").env.scene.variant, "indoor");
 }
 
 TEST_F(ConfigTest, APresetChangesOnlyWhatItNamesOfItsBase) {
@@ -131,7 +131,7 @@ TEST_F(ConfigTest, APresetChangesOnlyWhatItNamesOfItsBase) {
   const std::string name = std::filesystem::path(base).filename().string();
   const std::string middle = Write("base: " + name + "\ntransport:\n  domain_id: 5\n");
   const auto config =
-      LoadConfig<TrackGymConfig>(Write("base: " + std::filesystem::path(middle).filename().string() +
+      LoadConfig<run::RunConfig>(Write("base: " + std::filesystem::path(middle).filename().string() +
                                        "\nlogging:\n  level: warn\n"));
   EXPECT_EQ(config.transport.domain_id, 5);
   EXPECT_EQ(config.transport.udp_buffer_kb, 512);
@@ -202,7 +202,7 @@ TEST_F(ConfigTest, PrecisionIsAutoFloat32OrBfloat16) {
   EXPECT_EQ(e.key(), "learner.precision");
   EXPECT_EQ(e.value(), "float16");
   for (const char* precision : {"auto", "float32", "bfloat16"}) {
-    EXPECT_EQ(LoadConfig<TrackGymConfig>(Write(std::string("learner: {precision: ") + precision + "}\n")).learner.precision,
+    EXPECT_EQ(LoadConfig<run::RunConfig>(Write(std::string("learner: {precision: ") + precision + "}\n")).learner.precision,
               precision);
   }
 }
@@ -219,21 +219,21 @@ TEST_F(ConfigTest, ARunIdThatWouldMatchOtherRunsIsRefused) {
 TEST_F(ConfigTest, TheNetworkMustFitTheEnvironment) {
   const ConfigError e = LoadError("env:\n  camera: {width: 256, height: 90}\nmodel: {width: 200}\n");
   EXPECT_EQ(e.key(), "model.height");
-  EXPECT_NO_THROW(LoadConfig<TrackGymConfig>(
+  EXPECT_NO_THROW(LoadConfig<run::RunConfig>(
       Write("env:\n  camera: {width: 256, height: 90}\nmodel: {width: 256, height: 90}\n")));
   EXPECT_EQ(LoadError("learner:\n  algorithm: rainbow\n").key(), "learner.algorithm");
 }
 
 TEST_F(ConfigTest, TheNetworksInputFollowsTheCameraUnlessItsSizeIsSet) {
-  const auto followed = LoadConfig<TrackGymConfig>(Write("{}\n"), {"env.camera.width=256", "env.camera.height=90"});
+  const auto followed = LoadConfig<run::RunConfig>(Write("{}\n"), {"env.camera.width=256", "env.camera.height=90"});
   EXPECT_EQ(followed.model.width, 256);
   EXPECT_EQ(followed.model.height, 90);
-  const auto from_file = LoadConfig<TrackGymConfig>(Write("env:\n  camera: {width: 64, height: 48}\n"));
+  const auto from_file = LoadConfig<run::RunConfig>(Write("env:\n  camera: {width: 64, height: 48}\n"));
   EXPECT_EQ(from_file.model.width, 64);
   EXPECT_EQ(from_file.model.height, 48);
   // A size set to something else is the user's statement, and must fit.
   try {
-    LoadConfig<TrackGymConfig>(Write("{}\n"), {"env.camera.width=256", "model.width=200"});
+    LoadConfig<run::RunConfig>(Write("{}\n"), {"env.camera.width=256", "model.width=200"});
     ADD_FAILURE() << "a network of another width than the camera";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "model.width");
@@ -241,9 +241,9 @@ TEST_F(ConfigTest, TheNetworksInputFollowsTheCameraUnlessItsSizeIsSet) {
 }
 
 TEST_F(ConfigTest, EvaluationLevelIsTheLevelPoliciesAreEvaluatedAt) {
-  const auto no_evaluation_level = LoadConfig<TrackGymConfig>(Write("env:\n  curriculum: {level: 1, max_level: 3}\n"));
+  const auto no_evaluation_level = LoadConfig<run::RunConfig>(Write("env:\n  curriculum: {level: 1, max_level: 3}\n"));
   EXPECT_EQ(EvaluationEnv(no_evaluation_level).curriculum.level, 1) << "-1 keeps env.curriculum.level";
-  const auto curriculum = LoadConfig<TrackGymConfig>(
+  const auto curriculum = LoadConfig<run::RunConfig>(
       Write("env:\n  curriculum: {max_level: 3}\ntraining:\n  evaluation: {level: 3}\n"));
   EXPECT_EQ(curriculum.env.curriculum.level, 0) << "training still starts at level 0";
   EXPECT_EQ(EvaluationEnv(curriculum).curriculum.level, 3);
@@ -274,7 +274,7 @@ TEST_F(ConfigTest, ListElementErrorsNameTheIndex) {
 
 TEST_F(ConfigTest, MissingFileAndBrokenYamlAreReported) {
   try {
-    LoadConfig<TrackGymConfig>(dir_.path() + "/absent.yaml");
+    LoadConfig<run::RunConfig>(dir_.path() + "/absent.yaml");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.reason(), "config file not found");
@@ -284,7 +284,7 @@ TEST_F(ConfigTest, MissingFileAndBrokenYamlAreReported) {
 }
 
 TEST_F(ConfigTest, OverridesApplyAfterTheFile) {
-  const auto config = LoadConfig<TrackGymConfig>(
+  const auto config = LoadConfig<run::RunConfig>(
       Write("transport:\n  domain_id: 4\n"),
       {"transport.domain_id=12", "transport.initial_peers=[a, b]", "logging.level=debug"});
   EXPECT_EQ(config.transport.domain_id, 12);

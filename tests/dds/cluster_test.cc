@@ -30,7 +30,7 @@
 #include "trackgym/common/run_directory_lock.h"
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/replay/experience_log.h"
 
@@ -118,7 +118,7 @@ class StatusWatcher {
 // The identity `trackgym train` gave the run in `run` (its config.yaml).
 std::string RunIdOf(const std::string& run) {
   if (!WaitForFile(run + "/config.yaml", 60s)) return "";
-  return LoadConfig<TrackGymConfig>(run + "/config.yaml").transport.run_id;
+  return LoadConfig<run::RunConfig>(run + "/config.yaml").transport.run_id;
 }
 
 class ClusterTest : public TrackGymTest {};
@@ -630,7 +630,7 @@ TEST_F(ClusterTest, ASecureRunTrainsWhileOutsidersReachNothingAndActorsCannotPub
   const auto out = [&] { return ReadTextFile(tmp.path() + "/train.out") + ReadTextFile(run + "/logs/learner.log"); };
   ASSERT_TRUE(PollUntil([&] { return train->Wait(0ms) || LastMetric(run + "/metrics.jsonl", "updates") >= 5; }, 180s));
   ASSERT_FALSE(train->Wait(0ms).has_value()) << out();
-  const auto config = LoadConfig<TrackGymConfig>(run + "/config.yaml");
+  const auto config = LoadConfig<run::RunConfig>(run + "/config.yaml");
   ASSERT_EQ(config.transport.security.dir, fs::absolute(run + "/security").lexically_normal().string());
 
   TransportConfig outsider = config.transport;
@@ -718,7 +718,7 @@ TEST_F(ClusterTest, ReadersThatNeverTakeCostTrainingABoundedDelayNotItsProgress)
   const double inserts_alone = counts().second - before.second;
 
   // ...then with a stuck reader on every topic a cluster process writes loss-free.
-  TransportConfig foreign = LoadConfig<TrackGymConfig>(run + "/config.yaml").transport;
+  TransportConfig foreign = LoadConfig<run::RunConfig>(run + "/config.yaml").transport;
   foreign.shared_memory = false;
   auto participant = std::make_shared<DdsParticipant>(foreign, "stuck-readers");
   std::vector<std::unique_ptr<StuckReader>> stuck;

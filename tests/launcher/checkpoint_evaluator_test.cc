@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 
 // The target hovers 4–5 m straight ahead at the agent's altitude: flying
 // forward intercepts it, climbing never does.
-TrackGymConfig TinyConfig() {
-  TrackGymConfig c = testing::TinyConfig();
+run::RunConfig TinyConfig() {
+  run::RunConfig c = testing::TinyConfig();
   c.env.target.behavior = "hover";
   c.env.curriculum.min_distance = 4;
   c.env.curriculum.max_distance = 5;
@@ -37,7 +37,7 @@ TrackGymConfig TinyConfig() {
 }
 
 // A learner whose online network always prefers `action`.
-learner::R2d2Learner AlwaysLearner(const TrackGymConfig& config, sim::Action action) {
+learner::R2d2Learner AlwaysLearner(const run::RunConfig& config, sim::Action action) {
   learner::R2d2Learner l(config.model, config.learner);
   torch::NoGradGuard no_grad;
   for (auto& p : l.online()->named_parameters()) {
@@ -69,7 +69,7 @@ class CheckpointEvaluatorTest : public testing::TrackGymTest {
 };
 
 TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAndEndings) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   learner::R2d2Learner forward = AlwaysLearner(config, sim::Action::kForward);
   EvaluationOptions options;
   options.episodes = 3;
@@ -102,7 +102,7 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
 }
 
 TEST_F(CheckpointEvaluatorTest, RecordsAVideoAndAPngPerStepOfEachEpisode) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   learner::R2d2Learner forward = AlwaysLearner(config, sim::Action::kForward);
   policy::ActingPolicy policy(config.model, 1);
   ASSERT_TRUE(policy.LoadWeights(policy::ExportWeights(forward.online())).ok());
@@ -124,7 +124,7 @@ TEST_F(CheckpointEvaluatorTest, RecordsAVideoAndAPngPerStepOfEachEpisode) {
 }
 
 TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluated) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   ASSERT_TRUE(AlwaysLearner(config, sim::Action::kUp).SaveCheckpoint(Checkpoint(10)).ok());
   CheckpointEvaluator evaluator(config, run_dir_.string());
   const auto always = [] { return true; };
@@ -183,7 +183,7 @@ TEST_F(CheckpointEvaluatorTest, KeepsTheBestCheckpointAndSkipsOnesAlreadyEvaluat
 }
 
 TEST_F(CheckpointEvaluatorTest, AResumedRunReadsBackHowEpisodesEndedAndReadsEightColumnFiles) {
-  const TrackGymConfig config = TinyConfig();
+  const run::RunConfig config = TinyConfig();
   ASSERT_TRUE(AlwaysLearner(config, sim::Action::kUp).SaveCheckpoint(Checkpoint(10)).ok());
   CheckpointEvaluation e;
   {

@@ -45,7 +45,7 @@ class EvalCommandTest : public testing::TrackGymTest {
     return o;
   }
   TempDir dir_;
-  TrackGymConfig run_;
+  run::RunConfig run_;
 };
 
 TEST_F(EvalCommandTest, WithoutEnvTheRunsOwnTaskIsEvaluated) {
@@ -56,7 +56,7 @@ TEST_F(EvalCommandTest, WithoutEnvTheRunsOwnTaskIsEvaluated) {
 }
 
 TEST_F(EvalCommandTest, EnvTakesThePresetsTaskAndKeepsTheRunsAgent) {
-  TrackGymConfig preset = testing::TinyConfig();
+  run::RunConfig preset = testing::TinyConfig();
   preset.env.scene.kind = "complex";
   preset.env.scene.num_obstacles = 7;
   preset.env.target.behavior = "random_waypoints";

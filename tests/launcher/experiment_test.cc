@@ -19,7 +19,7 @@
 #include "text_file.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/poll_until.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/launcher/shm_janitor.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/policy/network_weights.h"
@@ -39,7 +39,7 @@ void WriteFile(const std::string& path, const std::string& text) { std::ofstream
 
 // The online weights of the learner checkpoint at `path`.
 std::vector<uint8_t> OnlineWeights(const std::string& run_dir, const std::string& checkpoint) {
-  const auto config = LoadConfig<TrackGymConfig>(run_dir + "/config.yaml");
+  const auto config = LoadConfig<run::RunConfig>(run_dir + "/config.yaml");
   learner::R2d2Learner learner(config.model, config.learner);
   const Status s = learner.LoadCheckpoint(checkpoint);
   EXPECT_TRUE(s.ok()) << s.ToString();
@@ -128,7 +128,7 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
     ASSERT_TRUE(fs::exists(transferred + "/MANIFEST")) << method;
     EXPECT_EQ(OnlineWeights(Run(method, "complex"), transferred), OnlineWeights(Run(method, "basic"), basic_final))
         << method;
-    const auto config = LoadConfig<TrackGymConfig>(Run(method, "complex") + "/config.yaml");
+    const auto config = LoadConfig<run::RunConfig>(Run(method, "complex") + "/config.yaml");
     EXPECT_EQ(config.training.init_from, fs::absolute(basic_final).lexically_normal().string());
   }
 }
@@ -160,7 +160,7 @@ TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
 
 TEST_F(ExperimentTest, InitFromANetworkThatDoesNotFitIsRefusedNamingBothShapes) {
   // A checkpoint of the tiny network, written the way a learner writes them.
-  const auto tiny = LoadConfig<TrackGymConfig>(dir_.path() + "/basic.yaml");
+  const auto tiny = LoadConfig<run::RunConfig>(dir_.path() + "/basic.yaml");
   learner::R2d2Learner source(tiny.model, tiny.learner);
   const std::string checkpoint = dir_.path() + "/source/checkpoint-0";
   fs::create_directories(dir_.path() + "/source");

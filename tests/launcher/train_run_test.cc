@@ -99,7 +99,7 @@ class TrainRunTest : public testing::TrackGymTest {
   void SetUp() override {
     TrackGymTest::SetUp();
     preset_ = dir_.path() + "/preset.yaml";
-    TrackGymConfig c = testing::TinyConfig();
+    run::RunConfig c = testing::TinyConfig();
     c.transport.domain_id = testing::domains::kTrainCluster;
     c.training.evaluation.episodes = 0;
     WriteFile(preset_, ConfigToYaml(c));
@@ -126,7 +126,7 @@ TEST_F(TrainRunTest, ANewRunWritesItsWholeConfigWithARunIdTheSeedsAndItsOwnDirec
   const TrainRun run = PrepareTrainRun(options);
   EXPECT_FALSE(run.resume);
   EXPECT_EQ(run.config_path, run.dir + "/config.yaml");
-  const auto written = LoadConfig<TrackGymConfig>(run.config_path);
+  const auto written = LoadConfig<run::RunConfig>(run.config_path);
   EXPECT_EQ(ConfigToYaml(written), ConfigToYaml(run.config));
   EXPECT_EQ(written.transport.run_id.size(), 16u);
   EXPECT_EQ(written.actor.seed, 7u);
@@ -168,7 +168,7 @@ TEST_F(TrainRunTest, AResumedRunKeepsItsIdentityAndANewRunIsNeverWrittenOverOne)
   EXPECT_TRUE(resumed.resume);
   EXPECT_EQ(resumed.config.transport.run_id, run_id);
   EXPECT_FALSE(resumed.config.replay.log_prune) << "--log-experience stays with the run";
-  EXPECT_EQ(LoadConfig<TrackGymConfig>(resumed.config_path).training.batch_size, 4);
+  EXPECT_EQ(LoadConfig<run::RunConfig>(resumed.config_path).training.batch_size, 4);
   try {
     PrepareTrainRun(NewRun("run"));
     ADD_FAILURE() << "a new run over an existing one";
@@ -190,7 +190,7 @@ TEST_F(TrainRunTest, ResumingADirectoryThatHoldsNoRunIsRefused) {
 }
 
 TEST_F(TrainRunTest, InitFromTakesTheNewestCheckpointAndRefusesANetworkThatDoesNotFit) {
-  const TrackGymConfig tiny = testing::TinyConfig();
+  const run::RunConfig tiny = testing::TinyConfig();
   const std::string source = dir_.path() + "/source/checkpoints/checkpoint-3";
   {
     learner::R2d2Learner same(tiny.model, tiny.learner);

@@ -19,6 +19,7 @@
 #include "text_file.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/policy/weights_message.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::learner {
 namespace {
@@ -94,8 +95,8 @@ class InProcessLink : public LearnerLink {
 
 // The network the sample sequences of sample_messages.h fit
 // (tests/data/sample_model.yaml).
-TrackGymConfig SampleModelConfig() {
-  TrackGymConfig c;
+run::RunConfig SampleModelConfig() {
+  run::RunConfig c;
   c.model.height = 12;
   c.model.width = 16;
   c.model.conv_channels = {8, 16, 16};
@@ -147,7 +148,7 @@ class LearnerServiceTest : public testing::TrackGymTest {
 
 TEST_F(LearnerServiceTest, CreditsArePrefetchedRefilledPerBatchAndAskedForAgainWhenBatchesStop) {
   InProcessLink link;
-  LearnerService service(SampleModelConfig(), dir_.path(), false, &link, {20ms, 400ms});
+  LearnerService service(run::LearnerSections(SampleModelConfig()), dir_.path(), false, &link, {20ms, 400ms});
   link.Feed(BatchForTheLearner(0));
   link.Feed(BatchForTheLearner(1));
   RunFor(service, 1500ms);
@@ -170,10 +171,10 @@ TEST_F(LearnerServiceTest, CreditsArePrefetchedRefilledPerBatchAndAskedForAgainW
 }
 
 TEST_F(LearnerServiceTest, EachBatchIsLearnedAndItsPrioritiesGoBackUnderItsKeys) {
-  TrackGymConfig config = SampleModelConfig();
+  run::RunConfig config = SampleModelConfig();
   config.training.max_updates = 2;
   InProcessLink link;
-  LearnerService service(config, dir_.path(), false, &link);
+  LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
   const msg::SampleBatch first = BatchForTheLearner(0), second = BatchForTheLearner(1);
   link.Feed(first);
   link.Feed(second);
@@ -196,11 +197,11 @@ TEST_F(LearnerServiceTest, EachBatchIsLearnedAndItsPrioritiesGoBackUnderItsKeys)
 }
 
 TEST_F(LearnerServiceTest, WeightsGoOutAtStartEveryPeriodAndAtTheEndVersionedUpdatesPlusOne) {
-  TrackGymConfig config = SampleModelConfig();
+  run::RunConfig config = SampleModelConfig();
   config.training.max_updates = 4;
   config.training.weights_period = 2;
   InProcessLink link;
-  LearnerService service(config, dir_.path(), false, &link);
+  LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
   for (uint64_t i = 0; i < 4; ++i) link.Feed(BatchForTheLearner(i));
   RunToTheEnd(service);
 
@@ -219,10 +220,10 @@ TEST_F(LearnerServiceTest, WeightsGoOutAtStartEveryPeriodAndAtTheEndVersionedUpd
 }
 
 TEST_F(LearnerServiceTest, BatchesForAnotherLearnerAreIgnoredAndOnesThatDoNotFitAreCountedAndDropped) {
-  TrackGymConfig config = SampleModelConfig();
+  run::RunConfig config = SampleModelConfig();
   config.training.max_updates = 1;
   InProcessLink link;
-  LearnerService service(config, dir_.path(), false, &link);
+  LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
   msg::SampleBatch other = BatchForTheLearner(0);
   other.learner_id("another-learner");
   link.Feed(other);
@@ -244,14 +245,14 @@ TEST_F(LearnerServiceTest, BatchesForAnotherLearnerAreIgnoredAndOnesThatDoNotFit
 }
 
 TEST_F(LearnerServiceTest, EpisodeResultsAreRecordedRaiseTheCurriculumMarkCheckpointsAndEndTheRun) {
-  TrackGymConfig config = SampleModelConfig();
+  run::RunConfig config = SampleModelConfig();
   config.env.curriculum.max_level = 2;
   config.training.curriculum.window = 4;
   config.training.curriculum.success_threshold = 0.7;
   config.training.max_episodes = 6;
   config.training.checkpoint_at_episodes = {3};
   InProcessLink link;
-  LearnerService service(config, dir_.path(), false, &link);
+  LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
   for (uint64_t i = 0; i < 6; ++i) link.Feed(Episode(i, true));
   RunToTheEnd(service);
 
@@ -266,13 +267,13 @@ TEST_F(LearnerServiceTest, EpisodeResultsAreRecordedRaiseTheCurriculumMarkCheckp
 }
 
 TEST_F(LearnerServiceTest, AResumedServiceContinuesFromItsCheckpointEpisodesAndCurriculum) {
-  TrackGymConfig config = SampleModelConfig();
+  run::RunConfig config = SampleModelConfig();
   config.env.curriculum.max_level = 2;
   config.training.curriculum.window = 2;
   config.training.max_updates = 2;
   {
     InProcessLink link;
-    LearnerService service(config, dir_.path(), false, &link);
+    LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
     for (uint64_t i = 0; i < 3; ++i) link.Feed(Episode(i, true));
     link.Feed(BatchForTheLearner(0));
     link.Feed(BatchForTheLearner(1));
@@ -281,7 +282,7 @@ TEST_F(LearnerServiceTest, AResumedServiceContinuesFromItsCheckpointEpisodesAndC
   }
   config.training.max_updates = 3;
   InProcessLink link;
-  LearnerService resumed(config, dir_.path(), true, &link);
+  LearnerService resumed(run::LearnerSections(config), dir_.path(), true, &link);
   EXPECT_EQ(resumed.learner().updates(), 2);
   EXPECT_EQ(resumed.episodes(), 3);
   link.Feed(BatchForTheLearner(2));

@@ -3,12 +3,12 @@
 // narrow CNN-LSTM, short sequences and episodes. Header-only, so that test
 // support itself does not link the simulator and LibTorch.
 
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::testing {
 
-inline TrackGymConfig TinyConfig() {
-  TrackGymConfig c;
+inline run::RunConfig TinyConfig() {
+  run::RunConfig c;
   c.env.camera.width = c.model.width = 48;
   c.env.camera.height = c.model.height = 36;
   c.model.conv_channels = {8, 16, 16};

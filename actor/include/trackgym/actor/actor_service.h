@@ -32,7 +32,6 @@
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/application.h"
-#include "trackgym/config/trackgym_config.h"
 #include "trackgym/policy/epsilon_schedule.h"
 
 namespace trackgym::actor {
@@ -45,7 +44,7 @@ struct ActorServiceOptions {
 
 class ActorService {
  public:
-  ActorService(const TrackGymConfig& config, ActorServiceOptions options, ActorLink* link);
+  ActorService(const EpisodeConfig& config, ActorServiceOptions options, ActorLink* link);
 
   // Returns the process exit code (0).
   int Run(const StopToken& stop);
@@ -68,7 +67,7 @@ class ActorService {
   void MaybePublishStatus();  // when a status period has passed
   void PublishStatus();
 
-  TrackGymConfig config_;
+  EpisodeConfig config_;
   ActorServiceOptions options_;
   std::string instance_;
   ActorLink* link_;

@@ -16,17 +16,14 @@
 #include <optional>
 #include <vector>
 
+#include "trackgym/actor/episode_config.h"
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/actor/sequence_builder.h"
-#include "trackgym/config/trackgym_config.h"
 #include "trackgym/policy/acting_policy.h"
 #include "trackgym/sim/drone_env.h"
 
 namespace trackgym::actor {
-
-// The model an actor acts with: config.model after the algorithm preset.
-policy::ModelConfig ActingModel(const TrackGymConfig& config);
 
 struct EpisodeHooks {
   // Before every action; returns the weights version the action is chosen with.
@@ -39,8 +36,9 @@ struct EpisodeHooks {
 
 class EpisodeRunner {
  public:
-  // Throws std::invalid_argument / ConfigError on a config the env or network refuses.
-  EpisodeRunner(const TrackGymConfig& config, int actor_id, uint64_t policy_seed);
+  // Acts with learner::AlgorithmModel(config.model, config.learner). Throws
+  // std::invalid_argument / ConfigError on a config the env or network refuses.
+  EpisodeRunner(const EpisodeConfig& config, int actor_id, uint64_t policy_seed);
 
   // Plays one episode from env().Reset(seed) at the env's curriculum level.
   // Returns its last step, or nullopt when a hook ended it early (its

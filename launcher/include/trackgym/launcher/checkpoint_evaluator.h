@@ -25,7 +25,7 @@
 #include <string>
 
 #include "trackgym/common/status.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/launcher/policy_evaluation.h"
 
 namespace trackgym::launcher {
@@ -39,7 +39,7 @@ struct CheckpointEvaluation {
 
 class CheckpointEvaluator {
  public:
-  CheckpointEvaluator(const TrackGymConfig& config, std::string run_dir);
+  CheckpointEvaluator(const run::RunConfig& config, std::string run_dir);
 
   // kOk: *out is the evaluation of a new checkpoint. kNotFound: no complete
   // checkpoint newer than the last evaluated. kUnavailable: keep_going()
@@ -56,7 +56,7 @@ class CheckpointEvaluator {
   void ReadPreviousEvaluations();
   Status Append(const CheckpointEvaluation& e) const;
 
-  TrackGymConfig config_;
+  run::RunConfig config_;
   std::string run_dir_;
   int64_t last_update_ = -1;
   std::optional<CheckpointEvaluation> best_;

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "trackgym/common/application.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::launcher {
 
@@ -41,13 +41,13 @@ class EvalCommand : public Application {
   void stop() override { stop_.Stop(); }
 
   // What it evaluates with: the run's config with --env's task and --level.
-  const TrackGymConfig& config() const { return config_; }
+  const run::RunConfig& config() const { return config_; }
   const std::string& checkpoint() const { return checkpoint_; }
 
  private:
   EvalOptions options_;
   std::string checkpoint_;
-  TrackGymConfig config_;
+  run::RunConfig config_;
   StopToken stop_;
 };
 

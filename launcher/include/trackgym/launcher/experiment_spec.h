@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::launcher {
 
@@ -99,7 +99,7 @@ ExperimentSpec LoadExperimentSpec(const std::string& path);
 
 // The config of one run of the grid (see the order above). `init_from`: the
 // checkpoint that starts it, when the stage has init_from.
-TrackGymConfig ExperimentRunConfig(const ExperimentSpec& spec, const ExperimentMethod& method,
+run::RunConfig ExperimentRunConfig(const ExperimentSpec& spec, const ExperimentMethod& method,
                                    const ExperimentStage& stage, uint64_t seed, const std::string& init_from);
 
 }  // namespace trackgym::launcher

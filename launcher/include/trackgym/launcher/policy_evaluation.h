@@ -16,7 +16,7 @@
 
 #include "trackgym/common/status.h"
 #include "trackgym/common/wire_enums.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 #include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/sim/env_config.h"

@@ -26,12 +26,12 @@
 #include <vector>
 
 #include "trackgym/common/run_directory_lock.h"
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 namespace trackgym::launcher {
 
 struct TrainOptions {
-  std::string config_path = "basic";  // a preset name (ResolvePreset) or a file
+  std::string config_path = "basic";  // a preset name (run::ResolvePreset) or a file
   std::vector<std::string> overrides;
   std::optional<int> actors;  // default: one per core (the rate limiter keeps them from starving the learner)
   std::string duration = "60m";
@@ -47,7 +47,7 @@ struct TrainOptions {
 };
 
 struct TrainRun {
-  TrackGymConfig config;  // as in config.yaml
+  run::RunConfig config;  // as in config.yaml
   std::string dir;
   std::string config_path;  // dir/config.yaml
   bool resume = false;

@@ -81,4 +81,8 @@ int BurnInSteps(const policy::ModelConfig& model, const LearningConfig& learning
 // Applies `learning->algorithm` (unless "custom") to both sections.
 void ApplyAlgorithmPreset(LearningConfig* learning, policy::ModelConfig* model);
 
+// The network `learning.algorithm` builds from `model`: the model half of
+// ApplyAlgorithmPreset, the one the actors act with and the learner trains.
+policy::ModelConfig AlgorithmModel(policy::ModelConfig model, LearningConfig learning);
+
 }  // namespace trackgym::learner

@@ -34,9 +34,9 @@
 #include "trackgym/common/application.h"
 #include "trackgym/common/record_file.h"
 #include "trackgym/common/wire_enums.h"
-#include "trackgym/config/trackgym_config.h"
 #include "trackgym/learner/curriculum_tracker.h"
 #include "trackgym/learner/learner_link.h"
+#include "trackgym/learner/learner_service_config.h"
 #include "trackgym/learner/r2d2_learner.h"
 
 namespace trackgym::learner {
@@ -50,7 +50,7 @@ class LearnerService {
  public:
   static constexpr const char* kLearnerId = "learner";  // the id its requests and batches carry
 
-  LearnerService(const TrackGymConfig& config, std::string run_dir, bool resume, LearnerLink* link,
+  LearnerService(const LearnerServiceConfig& config, std::string run_dir, bool resume, LearnerLink* link,
                  LearnerServiceTiming timing = {});
 
   // Returns the process exit code (0).
@@ -89,7 +89,7 @@ class LearnerService {
   void Checkpoint();
   int Finish();
 
-  TrackGymConfig config_;
+  LearnerServiceConfig config_;
   std::string run_dir_;
   std::string checkpoint_dir_;
   LearnerLink* link_;

@@ -1,7 +1,7 @@
 #pragma once
 // Loading config structs from YAML files plus command-line overrides.
 //
-//   auto cfg = LoadConfig<TrackGymConfig>("configs/basic.yaml", {"transport.domain_id=7"});
+//   auto cfg = LoadConfig<run::RunConfig>("configs/basic.yaml", {"transport.domain_id=7"});
 //
 // Order: defaults, then the file, then each override in turn, then the
 // struct's DeriveDefaults() if it has one, then Validate(). Any problem throws ConfigError naming key, value and source

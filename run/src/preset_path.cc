@@ -1,4 +1,4 @@
-#include "trackgym/config/preset_path.h"
+#include "trackgym/run/preset_path.h"
 
 #include <filesystem>
 #include <vector>
@@ -6,7 +6,7 @@
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/executable_dir.h"
 
-namespace trackgym {
+namespace trackgym::run {
 
 namespace fs = std::filesystem;
 
@@ -28,4 +28,4 @@ std::string ResolvePreset(const std::string& name_or_path, const std::string& fl
   throw ConfigError(flag, name_or_path, "no preset of that name (looked for " + looked + ")");
 }
 
-}  // namespace trackgym
+}  // namespace trackgym::run

@@ -1,11 +1,11 @@
-#include "trackgym/config/trackgym_config.h"
+#include "trackgym/run/run_config.h"
 
 #include "trackgym/common/config_error.h"
 #include "trackgym/sim/drone_env.h"
 
-namespace trackgym {
+namespace trackgym::run {
 
-void TrackGymConfig::DeriveDefaults() {
+void RunConfig::DeriveDefaults() {
   const policy::ModelConfig defaults;
   if (model.width == defaults.width && model.height == defaults.height) {
     model.width = env.camera.width;
@@ -13,7 +13,7 @@ void TrackGymConfig::DeriveDefaults() {
   }
 }
 
-void TrackGymConfig::Validate() const {
+void RunConfig::Validate() const {
   ValidateSection("transport", transport);
   ValidateSection("logging", logging);
   ValidateSection("env", env);
@@ -40,12 +40,10 @@ void TrackGymConfig::Validate() const {
               "must equal the environment's " + std::to_string(sim::kNumActions) + " actions");
 }
 
-ModelContract ModelContractOf(const TrackGymConfig& config) {
+ModelContract ModelContractOf(const RunConfig& config) {
   // The network the actors and the learner build: the algorithm decides
   // inputs and LSTM (dqn_cnn: depth frames only, no LSTM).
-  learner::LearningConfig learning = config.learner;
-  policy::ModelConfig m = config.model;
-  learner::ApplyAlgorithmPreset(&learning, &m);
+  const policy::ModelConfig m = ActingModel(config);
   ModelContract c;
   c.height = static_cast<uint32_t>(m.height);
   c.width = static_cast<uint32_t>(m.width);
@@ -58,10 +56,29 @@ ModelContract ModelContractOf(const TrackGymConfig& config) {
   return c;
 }
 
-sim::EnvConfig EvaluationEnv(const TrackGymConfig& config) {
+policy::ModelConfig ActingModel(const RunConfig& config) {
+  return learner::AlgorithmModel(config.model, config.learner);
+}
+
+actor::EpisodeConfig EpisodeSections(const RunConfig& config) {
+  return {config.env, config.model, config.learner, config.actor};
+}
+
+learner::LearnerServiceConfig LearnerSections(const RunConfig& config) {
+  learner::LearnerServiceConfig c;
+  c.model = config.model;
+  c.learner = config.learner;
+  c.training = config.training;
+  c.curriculum_level = config.env.curriculum.level;
+  c.curriculum_max_level = config.env.curriculum.max_level;
+  c.sequence_length = config.actor.sequence_length;
+  return c;
+}
+
+sim::EnvConfig EvaluationEnv(const RunConfig& config) {
   sim::EnvConfig env = config.env;
   if (config.training.evaluation.level >= 0) env.curriculum.level = config.training.evaluation.level;
   return env;
 }
 
-}  // namespace trackgym
+}  // namespace trackgym::run

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace trackgym {
+namespace trackgym::run {
 
 // A path (it holds a '/' or ends in .yaml) is returned as it is. A name is
 // looked up as configs/NAME.yaml under the current directory, then in the
@@ -13,4 +13,4 @@ namespace trackgym {
 // looked in when a name is found nowhere.
 std::string ResolvePreset(const std::string& name_or_path, const std::string& flag);
 
-}  // namespace trackgym
+}  // namespace trackgym::run
