@@ -15,6 +15,7 @@ add_library(trackgym_replay STATIC
   src/replay_service.cc
   src/sum_tree.cc
   src/table.cc
+  src/table_restore.cc
   src/uniform_sampler.cc)
 target_include_directories(trackgym_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackgym_replay PUBLIC trackgym_replay_config trackgym_transport)

@@ -84,7 +84,7 @@ gtest_discover_tests(policy_tests TEST_PREFIX "policy." DISCOVERY_TIMEOUT 120 PR
 
 # Replay table tests (no DDS).
 add_executable(replay_tests replay/experience_log_test.cc replay/log_feeder_test.cc replay/sampler_test.cc
-  replay/table_test.cc)
+  replay/table_restore_test.cc replay/table_test.cc)
 target_link_libraries(replay_tests PRIVATE trackgym_test_support trackgym_replay GTest::gtest_main)
 trackgym_strict_warnings(replay_tests)
 gtest_discover_tests(replay_tests TEST_PREFIX "replay." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -39,12 +39,19 @@ int64_t CheckpointUpdate(const std::string& path) {
   return std::stoll(name.substr(name.find('-') + 1));
 }
 
+// Best effort: a staging directory that cannot be removed now is removed by
+// the next evaluator's construction, and must not end the run.
+void RemoveStaging(const std::string& staging) {
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+}
+
 // Links every file of `checkpoint` into a fresh `staging` directory (copies
 // where the file system cannot link). Checkpoint files are never rewritten
 // in place, so the links hold the checkpoint as it was even if it is pruned.
 Status StageCheckpoint(const std::string& checkpoint, const std::string& staging) {
+  RemoveStaging(staging);
   std::error_code ec;
-  fs::remove_all(staging, ec);
   fs::create_directories(staging, ec);
   for (const fs::directory_entry& file : fs::directory_iterator(checkpoint, ec)) {
     const fs::path to = fs::path(staging) / file.path().filename();
@@ -53,7 +60,7 @@ Status StageCheckpoint(const std::string& checkpoint, const std::string& staging
     if (ec) break;
   }
   if (!ec) return Status::Ok();
-  fs::remove_all(staging);
+  RemoveStaging(staging);
   return Status::Unavailable("cannot take checkpoint " + checkpoint + " (pruned meanwhile?): " + ec.message());
 }
 
@@ -124,7 +131,7 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   const policy::ModelConfig model = run::ActingModel(config_);
   learner::LoadedPolicy loaded;
   if (Status s = learner::LoadPolicy(staging, model, config_.training.evaluation.seed, &loaded); !s.ok()) {
-    fs::remove_all(staging);
+    RemoveStaging(staging);
     return s;
   }
   EvaluationOptions options;
@@ -135,7 +142,7 @@ Status CheckpointEvaluator::EvaluateNewest(double time_s, const std::function<bo
   e.time_s = time_s;
   e.result = EvaluatePolicy(EvaluationEnv(config_), model, loaded.policy.get(), options, keep_going);
   e.best = e.result.episodes == options.episodes && (!best_ || Better(e.result, best_->result));
-  if (!e.best) fs::remove_all(staging);
+  if (!e.best) RemoveStaging(staging);
   if (e.result.episodes < options.episodes) return Status::Unavailable("evaluation stopped");
   last_update_ = e.update;
   if (e.best) {

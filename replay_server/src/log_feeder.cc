@@ -19,7 +19,7 @@ Status LogFeeder::Run() {
     bool go_on = true;
     LogReadReport report;
     const Status read = ReadExperienceLog(log_dir_, [&](msg::Sequence&& sequence) {
-      if (!ValidateSequence(sequence).ok() || !CheckSequenceFitsModel(sequence, model_).ok()) {
+      if (!ValidateSequenceForModel(sequence, model_).ok()) {
         ++skipped_;
         return true;
       }

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include "trackgym/common/checkpoint_directory.h"
@@ -14,40 +13,12 @@
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
+#include "trackgym/replay/table_restore.h"
 
 namespace trackgym::replay {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-
-namespace {
-// Table::Checkpoint() writes this file last.
-constexpr char kCheckpointMarker[] = "DONE";
-}  // namespace
-
-std::string LatestCheckpoint(const std::string& dir) { return NewestCheckpoint(dir, kCheckpointMarker); }
-
-std::string RestoreNewestCheckpoint(const std::string& dir, Table* table, Status* refused) {
-  return LoadNewestCheckpoint(dir, kCheckpointMarker, [&](const std::string& path) { return table->Restore(path); },
-                              refused);
-}
-
-std::optional<uint64_t> LogFrom(const std::string& checkpoint) {
-  std::ifstream in(checkpoint + "/" + kLogFromFile);
-  uint64_t segment = 0;
-  if (!(in >> segment)) return std::nullopt;
-  return segment;
-}
-
-Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir, Table* table,
-                      LogReadReport* report) {
-  const auto from = LogFrom(checkpoint);
-  if (!from) return Status::NotFound(checkpoint + " does not say where the experience log was (" + kLogFromFile + ")");
-  return ReadExperienceLog(log_dir, [&](msg::Sequence&& sequence) {
-    if (ValidateSequence(sequence).ok()) table->Preload(std::move(sequence));
-    return true;
-  }, report, *from);
-}
 
 ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table,
                              const ReplayConfig& config, const ModelContract& model)
@@ -55,10 +26,7 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
       table_(table),
       config_(config),
       experience_(participant, topics::kExperience,
-                  [model](const msg::Sequence& s) {
-                    Status valid = ValidateSequence(s);
-                    return valid.ok() ? CheckSequenceFitsModel(s, model) : valid;
-                  }),
+                  [model](const msg::Sequence& s) { return ValidateSequenceForModel(s, model); }),
       requests_(participant, topics::kSampleRequests,
                 [](const msg::SampleRequest& r) { return ValidateSampleRequest(r); }),
       priorities_(participant, topics::kPriorityUpdates,
@@ -73,7 +41,7 @@ ReplayService::ReplayService(std::shared_ptr<DdsParticipant> participant, Table*
     feeder_ = std::make_unique<LogFeeder>(config_.feed_log_dir, config_.feed_epochs, table_, model);
   }
   if (!config_.checkpoint_dir.empty()) {
-    const auto found = CompleteCheckpoints(config_.checkpoint_dir, kCheckpointMarker);
+    const auto found = CompleteCheckpoints(config_.checkpoint_dir, kTableCheckpointMarker);
     if (!found.empty()) checkpoints_written_ = found.back().first;
   }
 }
@@ -279,9 +247,9 @@ Status ReplayService::CheckpointNow() {
     if (Status s = WriteFileDurably(path + "/" + kLogFromFile, std::to_string(log_from) + "\n"); !s.ok()) return s;
   }
   ++checkpoints_written_;
-  PruneCheckpoints(config_.checkpoint_dir, kCheckpointMarker, static_cast<size_t>(config_.keep_checkpoints));
+  PruneCheckpoints(config_.checkpoint_dir, kTableCheckpointMarker, static_cast<size_t>(config_.keep_checkpoints));
   if (log_ && config_.log_prune) {
-    const auto kept = CompleteCheckpoints(config_.checkpoint_dir, kCheckpointMarker);
+    const auto kept = CompleteCheckpoints(config_.checkpoint_dir, kTableCheckpointMarker);
     if (const auto oldest = LogFrom(kept.front().second)) RemoveSegmentsBefore(config_.log_dir, *oldest);
   }
   spdlog::info("replay checkpoint {} ({} items)", path, table_->stats().items);

@@ -6,7 +6,8 @@
 // Serves until SIGINT/SIGTERM, then writes a final checkpoint (when
 // replay.checkpoint_dir is set), deletes its DDS entities and exits 0.
 // --restore starts from the newest complete checkpoint in checkpoint_dir;
-// --preload inserts every good record of an experience log first.
+// --preload inserts every good record of an experience log first; records
+// made for another model are refused and counted, as live experience is.
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -17,6 +18,7 @@
 #include "trackgym/common/message_validation.h"
 #include "trackgym/run/run_config.h"
 #include "trackgym/replay/replay_service.h"
+#include "trackgym/replay/table_restore.h"
 
 namespace trackgym::replay {
 namespace {
@@ -24,7 +26,8 @@ namespace {
 class ReplayApp : public Application {
  public:
   ReplayApp(const run::RunConfig& config, bool restore, const std::string& preload)
-      : table_(config.replay.table),
+      : model_(run::ModelContractOf(config)),
+        table_(config.replay.table),
         participant_(std::make_shared<DdsParticipant>(config.transport, "trackgym-replay", SecurityRole::kReplay)) {
     if (restore) {
       const std::string& dir = config.replay.checkpoint_dir;
@@ -40,18 +43,14 @@ class ReplayApp : public Application {
       }
     }
     if (!preload.empty()) {
-      LogReadReport report;
-      const Status s = ReadExperienceLog(preload, [&](msg::Sequence&& seq) {
-        if (ValidateSequence(seq).ok()) table_.Preload(std::move(seq));
-        return true;
-      }, &report);
-      if (!s.ok()) throw std::runtime_error("--preload: " + s.ToString());
-      for (const auto& p : report.problems) spdlog::warn("--preload: {}", p);
-      table_.BalanceRateLimiter();
-      spdlog::info("preloaded {} sequences from {} ({} corrupt, {} torn)", report.records, preload,
-                   report.corrupt, report.torn);
+      PreloadReport report;
+      if (Status s = PreloadLog(preload, model_, &table_, &report); !s.ok()) {
+        throw std::runtime_error("--preload: " + s.ToString());
+      }
+      Report("--preload", report);
+      spdlog::info("preloaded {} sequences from {}", report.inserted, preload);
     }
-    service_ = std::make_unique<ReplayService>(participant_, &table_, config.replay, ModelContractOf(config));
+    service_ = std::make_unique<ReplayService>(participant_, &table_, config.replay, model_);
   }
 
   int run() override {
@@ -72,17 +71,30 @@ class ReplayApp : public Application {
  private:
   // What arrived after the checkpoint, from the experience log.
   void ReplayLog(const std::string& checkpoint, const std::string& log_dir) {
-    LogReadReport report;
-    if (Status s = ReplayLogAfter(checkpoint, log_dir, &table_, &report); !s.ok()) {
+    PreloadReport report;
+    if (Status s = ReplayLogAfter(checkpoint, log_dir, model_, &table_, &report); !s.ok()) {
       spdlog::warn("--restore: the experience after the checkpoint is not replayed: {}", s.ToString());
       return;
     }
-    for (const auto& p : report.problems) spdlog::warn("--restore: experience log: {}", p);
-    table_.BalanceRateLimiter();
-    spdlog::info("replayed {} sequences logged after {} ({} corrupt, {} torn); {} items", report.records, checkpoint,
-                 report.corrupt, report.torn, table_.stats().items);
+    Report("--restore: experience log", report);
+    spdlog::info("replayed {} sequences logged after {}; {} items", report.inserted, checkpoint,
+                 table_.stats().items);
   }
 
+  // What a preload skipped; balances the rate limiter for what it inserted.
+  void Report(const char* what, const PreloadReport& report) {
+    for (const auto& p : report.log.problems) spdlog::warn("{}: {}", what, p);
+    if (report.log.corrupt > 0 || report.log.torn > 0) {
+      spdlog::warn("{}: {} corrupt stretches and {} torn segments skipped", what, report.log.corrupt, report.log.torn);
+    }
+    if (report.refused > 0) {
+      spdlog::warn("{}: {} logged sequences refused, not made for this run's model (first: {})", what,
+                   report.refused, report.first_refusal);
+    }
+    table_.BalanceRateLimiter();
+  }
+
+  const ModelContract model_;  // what the run's learner takes
   Table table_;
   std::shared_ptr<DdsParticipant> participant_;
   std::unique_ptr<ReplayService> service_;

@@ -18,6 +18,7 @@
 #include "trackgym/replay/experience_log.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/replay/table.h"
+#include "trackgym/replay/table_restore.h"
 
 namespace trackgym::testing {
 namespace {

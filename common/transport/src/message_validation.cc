@@ -141,6 +141,11 @@ Status CheckSequenceFitsModel(const msg::Sequence& s, const ModelContract& c) {
   return Status::Ok();
 }
 
+Status ValidateSequenceForModel(const msg::Sequence& sequence, const ModelContract& contract) {
+  if (Status valid = ValidateSequence(sequence); !valid.ok()) return valid;
+  return CheckSequenceFitsModel(sequence, contract);
+}
+
 Status ValidateWeights(const msg::Weights& w, uint64_t max_bytes) {
   if (w.schema_version() != msg::WIRE_SCHEMA_VERSION) return Invalid(kBadSchema);
   if (w.dtype() > kMaxBlobDtype) return Invalid("unknown blob dtype");

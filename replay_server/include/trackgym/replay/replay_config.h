@@ -2,16 +2,11 @@
 // ReplayConfig: the `replay` section of a run's YAML file.
 
 #include <cstdint>
-#include <optional>
 #include <string>
 
-#include "trackgym/common/status.h"
 #include "trackgym/replay/table_config.h"
 
 namespace trackgym::replay {
-
-class Table;
-struct LogReadReport;
 
 struct ReplayConfig {
   TableConfig table;
@@ -46,25 +41,5 @@ struct ReplayConfig {
   }
   void Validate() const;
 };
-
-// The newest checkpoint-N directory in `dir` with a DONE marker; "" if none.
-std::string LatestCheckpoint(const std::string& dir);
-
-// Restores `table` from the newest checkpoint of `dir` that restores, skipping
-// (with a warning naming it) any that does not; returns its path, or "" when
-// there is none (`*refused` ok) or none restores (`*refused` the last error).
-std::string RestoreNewestCheckpoint(const std::string& dir, Table* table, Status* refused);
-
-// In a replay checkpoint: the number of the first experience-log segment
-// written after it.
-inline constexpr char kLogFromFile[] = "LOG_FROM";
-
-// The checkpoint's LOG_FROM, or nullopt when it has none.
-std::optional<uint64_t> LogFrom(const std::string& checkpoint);
-
-// Preloads into `table` every valid sequence of `log_dir` logged after
-// `checkpoint` was taken. kNotFound when the checkpoint has no LOG_FROM or
-// there is no log.
-Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir, Table* table, LogReadReport* report);
 
 }  // namespace trackgym::replay

@@ -11,7 +11,7 @@
 //    published every status period; checkpoints are written periodically;
 //  - with log_dir set, every inserted sequence is appended to the experience
 //    log, after its insertion; each checkpoint starts a new log segment and
-//    records its number in the checkpoint (kLogFromFile), so that a restore
+//    records its number in the checkpoint (kLogFromFile, table_restore.h), so that a restore
 //    can replay what arrived after it (RestoreNewestCheckpoint); with
 //    log_prune, segments every kept checkpoint holds are deleted;
 //  - with feed_log_dir set, a LogFeeder inserts that log's records as if

@@ -52,6 +52,9 @@ Status ValidateFrame(const msg::Frame& frame, const SequenceLimits& limits);
 Status ValidateSequence(const msg::Sequence& sequence, const SequenceLimits& limits = {});
 // Ok when a (valid) sequence fits `contract`, else a short stable reason.
 Status CheckSequenceFitsModel(const msg::Sequence& sequence, const ModelContract& contract);
+// What a replay server admits, from actors or from a log: ValidateSequence,
+// then CheckSequenceFitsModel.
+Status ValidateSequenceForModel(const msg::Sequence& sequence, const ModelContract& contract);
 // Verifies the checksum and that every parameter is finite too. max_bytes
 // bounds the blob (default 1 GiB).
 Status ValidateWeights(const msg::Weights& weights, uint64_t max_bytes = uint64_t{1} << 30);
