@@ -12,6 +12,7 @@
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/status.h"
 #include "trackgym/replay/experience_log.h"
+#include "trackgym/replay/replay_config.h"
 #include "trackgym/replay/table.h"
 
 namespace trackgym::replay {
@@ -50,5 +51,20 @@ Status PreloadLog(const std::string& log_dir, const ModelContract& model, Table*
 // when the checkpoint has no LOG_FROM or there is no log.
 Status ReplayLogAfter(const std::string& checkpoint, const std::string& log_dir, const ModelContract& model,
                       Table* table, PreloadReport* report);
+
+// What a replay server's table starts from (trackgym-replay --restore, --preload).
+struct StartupFill {
+  bool restore = false;     // the newest complete checkpoint of checkpoint_dir, then the log written after it
+  std::string preload_log;  // then every sequence of this experience log; "": none
+};
+
+// Fills `table` as `fill` says, logging what it restored, replayed, skipped
+// and refused, and balances the rate limiter for what it inserted. No
+// complete checkpoint: a warning and an empty start; a log after the
+// checkpoint that cannot be read: a warning, the checkpoint alone.
+// Errors: kDataLoss when checkpoints exist but none restores; the preload's
+// error when its log cannot be read (kNotFound when missing).
+Status FillTableAtStartup(const StartupFill& fill, const ReplayConfig& config, const ModelContract& model,
+                          Table* table);
 
 }  // namespace trackgym::replay
