@@ -9,18 +9,33 @@
 # Resumable: a seed whose run and evaluations finished is skipped; an
 # interrupted one starts again from scratch (a run against the clock cannot
 # be continued fairly). Needs a quiet machine: it measures against the clock.
-#   bench/seed_study.sh DIR [CONFIG] [DURATION] [SEEDS...]
+# Leading `--set KEY=VALUE` options go to every `trackgym train` (an A/B of a
+# setting on the same seeds); they are recorded in DIR/overrides.txt, and a
+# DIR already studied with other overrides is refused.
+#   bench/seed_study.sh [--set KEY=VALUE]... DIR [CONFIG] [DURATION] [SEEDS...]
 #   bench/seed_study.sh runs/seed-study configs/basic.yaml 60m 1 2 3 4 5
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${TRACKGYM_BUILD_DIR:-$root/build}"
-dir="${1:?usage: bench/seed_study.sh DIR [CONFIG] [DURATION] [SEEDS...]}"
+sets=()
+while [[ "${1:-}" == --set ]]; do
+  sets+=(--set "${2:?--set needs KEY=VALUE}")
+  shift 2
+done
+dir="${1:?usage: bench/seed_study.sh [--set KEY=VALUE]... DIR [CONFIG] [DURATION] [SEEDS...]}"
 config="${2:-$root/configs/basic.yaml}"
 duration="${3:-60m}"
 shift 3 || shift $#
 seeds=("$@")
 [[ ${#seeds[@]} -gt 0 ]] || seeds=(1 2 3 4 5)
 mkdir -p "$dir"
+overrides="$(printf '%s\n' "${sets[@]:+${sets[@]}}" | grep -v '^--set$' || true)"
+if [[ -e "$dir/overrides.txt" && "$(cat "$dir/overrides.txt")" != "$overrides" ]]; then
+  echo "seed_study: $dir was studied with other overrides:" >&2
+  cat "$dir/overrides.txt" >&2
+  exit 2
+fi
+printf '%s' "$overrides" > "$dir/overrides.txt"
 for s in "${seeds[@]}"; do
   run="$dir/seed-$s"
   if [[ -s "$run/final_eval.txt" && -s "$run/best_eval.txt" ]]; then
@@ -30,7 +45,7 @@ for s in "${seeds[@]}"; do
   rm -rf "$run"
   echo "seed $s: training for $duration ($(date -u +%H:%M) UTC)"
   "$build/launcher/trackgym" train --config "$config" --seed "$s" --duration "$duration" --run-dir "$run" \
-    > "$dir/seed-$s.out" 2>&1
+    "${sets[@]:+${sets[@]}}" > "$dir/seed-$s.out" 2>&1
   # Seeds may be run on different machines (sessions): say which CPU ran this one.
   sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1 > "$run/cpu.txt"
   "$build/launcher/trackgym" eval --checkpoint "$run/best" --episodes 100 > "$run/best_eval.txt.tmp"
@@ -61,7 +76,9 @@ for s in seeds:
     passes = re.search(r"network passes in (\w+)", open(f"{run}/logs/learner.log").read())
     machine = f"{open(f'{run}/cpu.txt').read().strip()}, {passes.group(1) if passes else '?'}"
     rows.append((s, best, final, first, jump, rate.group(2), rate.group(1), machine))
-out = ["| seed | best: succ %, steps, reward | final: succ %, steps, reward | first eval >= 60 % (min) | "
+overrides = open(f"{d}/overrides.txt").read().split()
+out = [f"Overrides: {', '.join('`' + o + '`' for o in overrides) if overrides else 'none (the config as it is)'}\n",
+       "| seed | best: succ %, steps, reward | final: succ %, steps, reward | first eval >= 60 % (min) | "
        "largest jump, 2nd half (points) | updates/s | env steps/s | CPU, network passes |",
        "| --- | --- | --- | --- | --- | --- | --- | --- |"]
 for s, b, f, first, jump, ups, sps, machine in rows:
