@@ -9,6 +9,7 @@ trackgym_strict_warnings(trackgym_replay_config)
 
 add_library(trackgym_replay STATIC
   src/experience_log.cc
+  src/experience_log_player.cc
   src/log_feeder.cc
   src/prioritized_sampler.cc
   src/rate_limiter.cc

@@ -26,7 +26,7 @@ add_executable(common_tests
   common/frame_codec_test.cc
   common/message_validation_test.cc
   common/record_file_test.cc)
-target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_run GTest::gtest_main)
+target_link_libraries(common_tests PRIVATE trackgym_test_support trackgym_run trackgym_replay GTest::gtest_main)
 target_compile_definitions(common_tests PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 trackgym_strict_warnings(common_tests)
 gtest_discover_tests(common_tests TEST_PREFIX "common." DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,7 @@
 
 #include "child_process.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/replay/experience_log_player.h"
 #include "trackgym/run/run_config.h"
 
 namespace trackgym {
@@ -145,6 +146,24 @@ TEST_F(ConfigTest, APresetChangesOnlyWhatItNamesOfItsBase) {
   EXPECT_NE(LoadError("base: " + std::filesystem::path(self).filename().string()).reason().find("cycle"),
             std::string::npos);
   EXPECT_NE(LoadError("base: absent.yaml").reason().find("not found"), std::string::npos);
+}
+
+// trackgym-play reads the transport and logging sections of a run config.
+TEST_F(ConfigTest, AToolReadsItsSectionsOfARunConfigAndItsBasesIgnoringTheRest) {
+  const std::string base = Write("transport:\n  domain_id: 4\n  udp_buffer_kb: 512\nlearner:\n  batch_size: 8\n");
+  const std::string preset = Write("base: " + std::filesystem::path(base).filename().string() +
+                                   "\ntransport:\n  domain_id: 5\nenv:\n  max_steps: 50\n");
+  const auto config = LoadConfigSections<replay::PlayConfig>(preset, {"transport", "logging"}, {"logging.level=warn"});
+  EXPECT_EQ(config.transport.domain_id, 5);
+  EXPECT_EQ(config.transport.udp_buffer_kb, 512) << "from the base";
+  EXPECT_EQ(config.logging.level, "warn");
+  EXPECT_EQ(LoadConfigSections<replay::PlayConfig>("", {"transport"}).transport.domain_id, TransportConfig{}.domain_id);
+  try {
+    LoadConfigSections<replay::PlayConfig>(Write("transport:\n  domian_id: 3\n"), {"transport"});
+    ADD_FAILURE() << "a bad key in a section the tool reads is still an error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "transport.domian_id");
+  }
 }
 
 TEST_F(ConfigTest, UnknownKeyNamesKeyAndFile) {

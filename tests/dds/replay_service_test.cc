@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <thread>
 
 #include "child_process.h"
 #include "log_guard.h"
@@ -16,6 +17,7 @@
 #include "trackgym/common/topic_reader.h"
 #include "trackgym/common/topic_writer.h"
 #include "trackgym/replay/experience_log.h"
+#include "trackgym/replay/experience_log_player.h"
 #include "trackgym/replay/replay_config.h"
 #include "trackgym/replay/table.h"
 #include "trackgym/replay/table_restore.h"
@@ -290,6 +292,47 @@ TEST_F(ReplayServiceTest, PlayRepublishesALoggedStreamBitExact) {
   }
   EXPECT_GE(std::chrono::steady_clock::now() - start, 90ms) << "30 at 300/s take ~0.1 s";
   EXPECT_EQ(play.Wait(30s), 0);
+}
+
+// Ctrl-C on a long trackgym-play: it stops at the next sequence instead of
+// playing the rest of the log first.
+TEST_F(ReplayServiceTest, APlayerStoppedMidStreamReturnsAtOnceHavingSentAPrefixInOrder) {
+  TempDir dir;
+  {
+    replay::ExperienceLogWriter log(dir.path() + "/log", 50000);
+    for (int i = 0; i < 200; ++i) ASSERT_TRUE(log.Append(MakeSequence(4, i)).ok());
+  }
+  TransportConfig transport;
+  transport.domain_id = domains::kPlayStop;
+  auto participant = std::make_shared<DdsParticipant>(transport, "player");
+  TopicReader<msg::Sequence> reader(participant, topics::kExperience, &Kind<msg::Sequence>::Validate);
+  replay::PlayOptions options;
+  options.log_dir = dir.path() + "/log";
+  options.rate = 50;
+  replay::ExperienceLogPlayer player(participant, options);
+  replay::PlayReport report;
+  Status played = Status::Internal("Play did not return");
+  std::thread playing([&] { played = player.Play(&report); });
+  struct StopAndJoin {
+    replay::ExperienceLogPlayer& player;
+    std::thread& thread;
+    ~StopAndJoin() {
+      player.Stop();
+      if (thread.joinable()) thread.join();
+    }
+  } stop_on_failure{player, playing};
+  for (int i = 0; i < 5; ++i) {
+    msg::Sequence s;
+    ASSERT_TRUE(reader.Take(30s, &s).ok()) << i;
+    EXPECT_EQ(SerializeToBytes(s), SerializeToBytes(MakeSequence(4, i)));
+  }
+  const auto stopped_at = std::chrono::steady_clock::now();
+  player.Stop();
+  playing.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - stopped_at, 1s) << "the rest of the log (4 s at 50/s) was not waited for";
+  EXPECT_TRUE(played.ok()) << played.ToString();
+  EXPECT_GE(report.sent, 5u);
+  EXPECT_LT(report.sent, 50u) << "stopped, not played to the end";
 }
 
 }  // namespace

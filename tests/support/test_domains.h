@@ -38,4 +38,5 @@ inline constexpr int kReaderIntoTraffic = 191;
 inline constexpr int kTrainCluster = 192;
 // python/tests/test_policy.py trains on this one (it cannot include this header).
 inline constexpr int kPythonPolicy = 193;
+inline constexpr int kPlayStop = 194;
 }  // namespace trackgym::testing::domains

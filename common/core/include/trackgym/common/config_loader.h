@@ -99,6 +99,25 @@ T LoadConfigOrDefaults(const std::string& path, const std::vector<std::string>& 
   return path.empty() ? LoadConfigDefaults<T>(overrides) : LoadConfig<T>(path, overrides);
 }
 
+// Like LoadConfigOrDefaults, but reads only the top-level `sections` of the
+// file (and of its bases): a tool that needs a few sections of a run's
+// config (say transport and logging) takes the whole file and ignores the
+// keys it has no struct for, instead of refusing them as unknown.
+template <typename T>
+T LoadConfigSections(const std::string& path, const std::vector<std::string>& sections,
+                     const std::vector<std::string>& overrides = {}) {
+  T config;
+  if (path.empty()) return OverriddenAndValidated(std::move(config), "defaults", overrides);
+  for (const auto& [file, root] : LoadYamlFileWithBases(path)) {
+    YAML::Node own(YAML::NodeType::Map);
+    for (const auto& section : sections) {
+      if (root[section]) own[section] = root[section];
+    }
+    YamlReadArchive::ReadStruct(own, "", file, &config);
+  }
+  return OverriddenAndValidated(std::move(config), path, overrides);
+}
+
 template <typename T>
 std::string ConfigToYaml(const T& config) {
   YAML::Emitter out;
