@@ -8,9 +8,11 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(trackgym_sim STATIC
+  src/baseline_policy.cc
   src/camera.cc
   src/drone_env.cc
   src/env_config.cc
+  src/episode_tally.cc
   src/flight_controller.cc
   src/physics_world.cc
   src/reward.cc

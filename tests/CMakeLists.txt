@@ -49,6 +49,7 @@ gtest_discover_tests(transport_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
 
 # Simulator tests (real ODE and OSMesa).
 add_executable(sim_tests
+  sim/baseline_test.cc
   sim/camera_test.cc
   sim/env_test.cc
   sim/flight_test.cc

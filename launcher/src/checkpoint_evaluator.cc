@@ -28,7 +28,7 @@ constexpr int kColumnsWithoutEndings = 8;
 // compares as the first one did.
 constexpr double kReturnTolerance = 1e-5;
 
-bool Better(const EvaluationResult& a, const EvaluationResult& b) {
+bool Better(const sim::EpisodeTally& a, const sim::EpisodeTally& b) {
   if (a.success_rate() != b.success_rate()) return a.success_rate() > b.success_rate();
   return a.mean_return() > b.mean_return() + kReturnTolerance;
 }
@@ -111,7 +111,7 @@ Status CheckpointEvaluator::Append(const CheckpointEvaluation& e) const {
   std::ofstream out(csv_path(), std::ios::app);
   if (fresh) out << kHeader << '\n';
   char row[256];
-  const EvaluationResult& r = e.result;
+  const sim::EpisodeTally& r = e.result;
   std::snprintf(row, sizeof(row), "%.1f,%lld,%d,%d,%.4f,%.2f,%.6f,%d,%d,%d,%d,%d\n", e.time_s,
                 static_cast<long long>(e.update), r.episodes, r.successes(), r.success_rate(),
                 r.mean_interception_steps(), r.mean_return(), e.best ? 1 : 0, r.ended(Termination::kCollision),

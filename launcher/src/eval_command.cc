@@ -69,7 +69,7 @@ int EvalCommand::run() {
   evaluation.epsilon = options_.epsilon;
   evaluation.record_dir = options_.record;
   evaluation.record_frames = options_.frames;
-  const EvaluationResult r = EvaluatePolicy(config_.env, run::ActingModel(config_), policy.policy.get(), evaluation,
+  const sim::EpisodeTally r = EvaluatePolicy(config_.env, run::ActingModel(config_), policy.policy.get(), evaluation,
                                             [this] { return !stop_.stopped(); });
   if (r.episodes == 0) return 1;
   std::printf("checkpoint %s (update %lld), %s scene, curriculum level %d, %d episodes, epsilon %.2f\n",

@@ -102,7 +102,7 @@ Status WriteMarkEvaluations(const std::string& path, const std::vector<MarkEvalu
   std::ostringstream out;
   out << kHeader << '\n';
   for (const MarkEvaluation& m : marks) {
-    const EvaluationResult& r = m.result;
+    const sim::EpisodeTally& r = m.result;
     char row[256];
     std::snprintf(row, sizeof(row), "%lld,%lld,%d,%d,%.4f,%.2f,%.6f,%d,%d,%d,%d\n",
                   static_cast<long long>(m.episodes), static_cast<long long>(m.update), r.episodes, r.successes(),

@@ -1,6 +1,5 @@
 #include "trackgym/launcher/policy_evaluation.h"
 
-#include <limits>
 #include <optional>
 
 #include "trackgym/actor/frame_history.h"
@@ -10,17 +9,13 @@
 
 namespace trackgym::launcher {
 
-double EvaluationResult::mean_interception_steps() const {
-  return successes() ? static_cast<double>(steps_in_successes) / successes() : std::numeric_limits<double>::quiet_NaN();
-}
-
-EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
+sim::EpisodeTally EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
                                 policy::ActingPolicy* policy, const EvaluationOptions& options,
                                 const std::function<bool()>& keep_going) {
   sim::DroneEnv env(env_config);
   actor::ObservationEncoder encoder(env_config.camera.max_depth, model.use_rgb, 1);
   actor::FrameHistory history(model);
-  EvaluationResult result;
+  sim::EpisodeTally result;
   for (int e = 0; e < options.episodes; ++e) {
     sim::Observation obs = env.Reset(options.seed + static_cast<uint64_t>(e));
     std::optional<sim::EpisodeRecorder> recorder;
@@ -40,10 +35,7 @@ EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::
       history.Push(encoder.Quantize(step.observation));
       state = act.state;
     } while (!step.terminated && !step.truncated);
-    ++result.episodes;
-    result.total_return += step.info.episode_return;
-    ++result.endings[static_cast<size_t>(step.info.termination)];
-    if (step.info.termination == Termination::kIntercepted) result.steps_in_successes += step.info.step;
+    result.Add(step.info);
   }
   return result;
 }

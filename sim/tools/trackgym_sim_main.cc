@@ -10,15 +10,15 @@
 #include <spdlog/spdlog.h>
 
 #include <optional>
-#include <random>
 
 #include "trackgym/common/application.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/run/preset_path.h"
 #include "trackgym/run/run_config.h"
+#include "trackgym/sim/baseline_policy.h"
 #include "trackgym/sim/drone_env.h"
 #include "trackgym/sim/episode_recorder.h"
-#include "trackgym/sim/scripted_pursuit.h"
+#include "trackgym/sim/episode_tally.h"
 
 namespace trackgym::sim {
 namespace {
@@ -37,48 +37,31 @@ struct Options {
 
 class SimApp : public Application {
  public:
-  SimApp(const run::RunConfig& config, const Options& options)
-      : config_(config), options_(options), env_(config.env), rng_(options.seed) {}
+  SimApp(const run::RunConfig& config, const Options& options, BaselineKind policy)
+      : config_(config), options_(options), env_(config.env), policy_(policy, options.seed) {}
 
   int run() override {
-    int successes = 0, steps_in_successes = 0, done = 0;
-    double total_return = 0;
+    EpisodeTally tally;
     for (int e = 0; e < options_.episodes && !stop_.stopped(); ++e) {
       const uint64_t seed = options_.seed + static_cast<uint64_t>(e);
-      const EpisodeSummary summary = RunEpisode(seed, e);
-      ++done;
-      total_return += summary.result.info.episode_return;
-      if (summary.result.info.termination == Termination::kIntercepted) {
-        ++successes;
-        steps_in_successes += summary.result.info.step;
-      }
-      std::printf("episode %d seed %llu: %s after %d steps, return %.1f\n", e,
-                  static_cast<unsigned long long>(seed), TerminationName(summary.result.info.termination),
-                  summary.result.info.step, summary.result.info.episode_return);
+      const StepInfo last = RunEpisode(seed, e);
+      tally.Add(last);
+      std::printf("episode %d seed %llu: %s after %d steps, return %.1f\n", e, static_cast<unsigned long long>(seed),
+                  TerminationName(last.termination), last.step, last.episode_return);
     }
     std::printf("%s policy, %s scene: success %.1f%% (%d/%d), mean interception steps %s, mean return %.1f\n",
-                options_.policy.c_str(), config_.env.scene.kind.c_str(),
-                done ? 100.0 * successes / done : 0.0, successes, done,
-                successes ? std::to_string(steps_in_successes / successes).c_str() : "-",
-                done ? total_return / done : 0.0);
+                options_.policy.c_str(), config_.env.scene.kind.c_str(), 100.0 * tally.success_rate(),
+                tally.successes(), tally.episodes,
+                tally.successes() ? std::to_string(static_cast<int>(tally.mean_interception_steps())).c_str() : "-",
+                tally.mean_return());
     return 0;
   }
 
   void stop() override { stop_.Stop(); }
 
  private:
-  struct EpisodeSummary {
-    StepResult result;
-  };
-
-  int ChooseAction() {
-    if (options_.policy == "random") return static_cast<int>(rng_() % kNumActions);
-    if (options_.policy == "forward") return static_cast<int>(Action::kForward);
-    return ScriptedPursuitAction(env_);
-  }
-
-  EpisodeSummary RunEpisode(uint64_t seed, int index) {
-    EpisodeSummary summary;
+  // The last step's info; an episode cut short by stop() is reported as it stood.
+  StepInfo RunEpisode(uint64_t seed, int index) {
     Observation obs = env_.Reset(seed);
     std::optional<EpisodeRecorder> recorder;
     if (!options_.out_dir.empty() && (options_.video || options_.frames)) {
@@ -86,22 +69,20 @@ class SimApp : public Application {
                        1.0 / config_.env.actions.control_period_s, options_.scale, options_.video, options_.frames);
       recorder->Add(obs, EpisodeRecorder::StartCaption(env_.Measure()), 0);
     }
+    StepResult result;
     while (!stop_.stopped()) {
-      const int action = ChooseAction();
-      summary.result = env_.Step(action);
-      if (recorder) {
-        recorder->Add(summary.result.observation, EpisodeRecorder::StepCaption(summary.result, action),
-                      summary.result.info.step);
-      }
-      if (summary.result.terminated || summary.result.truncated) break;
+      const int action = policy_.Choose(env_);
+      result = env_.Step(action);
+      if (recorder) recorder->Add(result.observation, EpisodeRecorder::StepCaption(result, action), result.info.step);
+      if (result.terminated || result.truncated) break;
     }
-    return summary;
+    return result.info;
   }
 
   run::RunConfig config_;
   Options options_;
   DroneEnv env_;
-  std::mt19937_64 rng_;
+  BaselinePolicy policy_;
   StopToken stop_;
 };
 
@@ -118,7 +99,8 @@ int main(int argc, char** argv) {
   cli.add_option("--config", o.config_path, "run config: a preset name (basic, complex, complex_indoor) or a YAML file (default: built-in defaults)");
   cli.add_option("--set", o.overrides, "override a config key: --set env.scene.kind=complex")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cli.add_option("--policy", o.policy)->check(CLI::IsMember({"scripted", "random", "forward"}));
+  cli.add_option("--policy", o.policy, "a baseline: scripted (privileged pursuit), random or forward")
+      ->check(CLI::IsMember({"scripted", "random", "forward"}));
   cli.add_option("--episodes", o.episodes)->check(CLI::PositiveNumber);
   cli.add_option("--seed", o.seed, "seed of the first episode (then +1 per episode)");
   cli.add_option("--level", level, "curriculum level");
@@ -132,7 +114,7 @@ int main(int argc, char** argv) {
         o.config_path.empty() ? "" : trackgym::run::ResolvePreset(o.config_path, "--config"), o.overrides);
     if (level >= 0) config.env.curriculum.level = std::min(level, config.env.curriculum.max_level);
     trackgym::InitLogging(config.logging, "trackgym-sim");
-    trackgym::sim::SimApp app(config, o);
+    trackgym::sim::SimApp app(config, o, *trackgym::sim::ParseBaselineKind(o.policy));
     return trackgym::RunUntilShutdownSignal(app);
   });
 }

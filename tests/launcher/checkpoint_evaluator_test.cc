@@ -74,8 +74,8 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   EvaluationOptions options;
   options.episodes = 3;
   options.seed = 5;
-  EvaluationResult results[2];
-  for (EvaluationResult& r : results) {
+  sim::EpisodeTally results[2];
+  for (sim::EpisodeTally& r : results) {
     policy::ActingPolicy policy(config.model, 1);
     ASSERT_TRUE(policy.LoadWeights(policy::ExportWeights(forward.online())).ok());
     r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
@@ -90,13 +90,13 @@ TEST_F(CheckpointEvaluatorTest, EvaluationsAreRepeatableAndCountTableIColumnsAnd
   learner::R2d2Learner up = AlwaysLearner(config, sim::Action::kUp);
   policy::ActingPolicy climbing(config.model, 1);
   ASSERT_TRUE(climbing.LoadWeights(policy::ExportWeights(up.online())).ok());
-  const EvaluationResult climbed = EvaluatePolicy(config.env, config.model, &climbing, options, [] { return true; });
+  const sim::EpisodeTally climbed = EvaluatePolicy(config.env, config.model, &climbing, options, [] { return true; });
   EXPECT_EQ(climbed.successes(), 0);
   EXPECT_EQ(climbed.ended(Termination::kTimeLimit), 3) << "30 steps of climbing stay below the 100 m ceiling";
 
   policy::ActingPolicy policy(config.model, 1);
   int steps = 0;
-  const EvaluationResult stopped =
+  const sim::EpisodeTally stopped =
       EvaluatePolicy(config.env, config.model, &policy, options, [&] { return ++steps <= 2; });
   EXPECT_EQ(stopped.episodes, 0) << "an episode cut short is not counted";
 }
@@ -110,7 +110,7 @@ TEST_F(CheckpointEvaluatorTest, RecordsAVideoAndAPngPerStepOfEachEpisode) {
   options.episodes = 2;
   options.record_dir = (run_dir_ / "recorded").string();
   options.record_frames = true;
-  const EvaluationResult r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
+  const sim::EpisodeTally r = EvaluatePolicy(config.env, config.model, &policy, options, [] { return true; });
   ASSERT_EQ(r.successes(), 2);
   int64_t pngs = 0;
   for (int e = 0; e < 2; ++e) {

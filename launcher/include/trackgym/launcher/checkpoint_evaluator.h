@@ -33,7 +33,7 @@ namespace trackgym::launcher {
 struct CheckpointEvaluation {
   int64_t update = 0;  // learner updates of the checkpoint
   double time_s = 0;   // when it was evaluated, as the caller counts time
-  EvaluationResult result;
+  sim::EpisodeTally result;
   bool best = false;   // the best so far when it was evaluated
 };
 

@@ -22,7 +22,7 @@ namespace trackgym::launcher {
 struct MarkEvaluation {
   int64_t episodes = 0;  // the mark: training episodes before the checkpoint
   int64_t update = 0;    // learner updates of the checkpoint
-  EvaluationResult result;
+  sim::EpisodeTally result;
 };
 
 Status WriteMarkEvaluations(const std::string& path, const std::vector<MarkEvaluation>& marks);

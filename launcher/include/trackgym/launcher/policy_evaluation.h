@@ -8,18 +8,17 @@
 // LibTorch thread). Call from one thread; it builds its own environment
 // (OSMesa context, ODE world) on that thread.
 
-#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "trackgym/common/status.h"
-#include "trackgym/common/wire_enums.h"
 #include "trackgym/run/run_config.h"
 #include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/sim/env_config.h"
+#include "trackgym/sim/episode_tally.h"
 
 namespace trackgym::launcher {
 
@@ -31,25 +30,9 @@ struct EvaluationOptions {
   bool record_frames = false;  // and every step as a PNG beside it
 };
 
-struct EvaluationResult {
-  int episodes = 0;
-  int64_t steps_in_successes = 0;
-  double total_return = 0;
-  // Episodes by how they ended (indexed by Termination); a success is an
-  // interception, and the other endings say why the failures failed.
-  std::array<int, kMaxTermination + 1> endings{};
-
-  int ended(Termination how) const { return endings[static_cast<size_t>(how)]; }
-  int successes() const { return ended(Termination::kIntercepted); }
-  double success_rate() const { return episodes ? static_cast<double>(successes()) / episodes : 0.0; }
-  // NaN without a successful episode.
-  double mean_interception_steps() const;
-  double mean_return() const { return episodes ? total_return / episodes : 0.0; }
-};
-
 // Plays up to options.episodes episodes with `policy`; stops early (between
 // steps; the unfinished episode is not counted) once keep_going() is false.
-EvaluationResult EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
+sim::EpisodeTally EvaluatePolicy(const sim::EnvConfig& env_config, const policy::ModelConfig& model,
                                 policy::ActingPolicy* policy, const EvaluationOptions& options,
                                 const std::function<bool()>& keep_going);
 
