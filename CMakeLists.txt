@@ -53,7 +53,7 @@ add_subdirectory(replay_server)
 add_subdirectory(run)
 add_subdirectory(configs)
 add_subdirectory(launcher)
-# find_package(TrackGym): TrackGym::core and TrackGym::sim (the environment).
+# find_package(TrackGym): TrackGym::core, TrackGym::sim (the environment), TrackGym::policy (the network).
 include(CMakePackageConfigHelpers)
 install(EXPORT TrackGymTargets NAMESPACE TrackGym:: DESTINATION lib/cmake/TrackGym)
 set(TRACKGYM_DATA_INSTALL_DIR share/trackgym)

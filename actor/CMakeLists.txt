@@ -16,7 +16,8 @@ add_library(trackgym_actor STATIC
   src/sequence_builder.cc
   src/weights_follower.cc)
 target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_learner_config trackgym_policy)
+target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_learner_config trackgym_policy
+  trackgym_policy_message)
 trackgym_strict_warnings(trackgym_actor)
 
 # The actor process's service, over an ActorLink (DDS or a test's).

@@ -15,12 +15,13 @@ add_library(trackgym_learning STATIC
   src/r2d2_learner.cc
   src/sequence_targets.cc)
 target_include_directories(trackgym_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_policy)
+# The batch builder reads the replay's sample batches (msg::SampleBatch) directly.
+target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_policy trackgym_transport)
 trackgym_strict_warnings(trackgym_learning)
 
 # The learner process's service, over a LearnerLink (DDS or a test's).
 add_library(trackgym_learner_service STATIC src/dds_learner_link.cc src/learner_service.cc)
-target_link_libraries(trackgym_learner_service PUBLIC trackgym_learning trackgym_transport)
+target_link_libraries(trackgym_learner_service PUBLIC trackgym_learning trackgym_policy_message trackgym_transport)
 trackgym_strict_warnings(trackgym_learner_service)
 
 add_executable(trackgym-learner tools/trackgym_learner_main.cc)

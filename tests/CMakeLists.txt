@@ -79,9 +79,12 @@ gtest_discover_tests(learner_tests TEST_PREFIX "learner." DISCOVERY_TIMEOUT 120 
 # The network, its weights and exploration (real LibTorch).
 add_executable(policy_tests policy/exploration_test.cc policy/network_test.cc policy/precision_test.cc)
 target_include_directories(policy_tests PRIVATE policy)
-target_link_libraries(policy_tests PRIVATE trackgym_test_support trackgym_policy GTest::gtest_main)
+target_link_libraries(policy_tests PRIVATE trackgym_test_fixture trackgym_policy GTest::gtest_main)
 trackgym_strict_warnings(policy_tests)
 gtest_discover_tests(policy_tests TEST_PREFIX "policy." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
+# The network is usable without DDS (TrackGym::policy): its tests load without Fast DDS.
+add_test(NAME policy.LinksWithoutDds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/needs_none_of.sh $<TARGET_FILE:policy_tests> libfastrtps libfastcdr)
 
 # Replay table tests (no DDS).
 add_executable(replay_tests replay/experience_log_test.cc replay/log_feeder_test.cc replay/sampler_test.cc

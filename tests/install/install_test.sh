@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The installed TrackGym, used from outside its tree: `cmake --install` into a
 # temporary prefix, a consumer project built with find_package(TrackGym) that
-# steps the env, the installed executables run from another directory with
+# steps the env and acts in it with the installed Q-network, the installed executables run from another directory with
 # presets found by name in <prefix>/share/trackgym, and the installed Python
 # package. Usage: install_test.sh BUILD_DIR SOURCE_DIR [PYTHON] (no Python: no Python module built)
 set -euo pipefail
@@ -15,7 +15,8 @@ fail() { echo "install test: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$work/install.log"; fail "cmake --install failed"; }
 for f in bin/trackgym bin/trackgym-sim bin/trackgym-actor bin/trackgym-learner bin/trackgym-replay \
          share/trackgym/trackgym_profiles.xml share/trackgym/configs/basic.yaml share/trackgym/configs/complex.yaml \
-         lib/cmake/TrackGym/TrackGymConfig.cmake include/trackgym/sim/drone_env.h lib/libtrackgym_sim.a; do
+         lib/cmake/TrackGym/TrackGymConfig.cmake include/trackgym/sim/drone_env.h lib/libtrackgym_sim.a \
+         include/trackgym/policy/acting_policy.h lib/libtrackgym_policy.a; do
   [[ -e "$prefix/$f" ]] || fail "$f was not installed"
 done
 
@@ -25,6 +26,10 @@ cmake --build "$work/consumer" >> "$work/consumer.log" 2>&1 || { cat "$work/cons
 out="$("$work/consumer/step_env")"
 [[ "$out" == "intercepted after "* ]] || fail "the consumer's scripted episode ended '$out'"
 echo "consumer: $out"
+out="$("$work/consumer/act_policy")"
+[[ "$out" =~ ^acted\ [0-9]+\ steps:\ (intercepted|collision|geofence|return_cutoff|time_limit) ]] || fail "the policy consumer's episode ended '$out'"
+echo "policy consumer: $out"
+[[ ! -e "$prefix/include/trackgym/policy/weights_message.h" ]] || fail "a header of the DDS part was installed without its library"
 
 # From a directory with no configs/: the installed presets, found by name.
 mkdir "$work/elsewhere" && cd "$work/elsewhere"
