@@ -15,8 +15,12 @@ foreach(idl ${TRACKGYM_IDLS})
   endif()
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir} ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp/${idl}
+    # Its own temporary directory: by default fastddsgen preprocesses into
+    # /tmp under fixed names, so two builds at once (two clones, a CI beside
+    # a developer's build) read each other's half-written files and fail.
     COMMAND ${FASTDDSGEN} -replace -cs -I ${CMAKE_CURRENT_SOURCE_DIR}
+            -t ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp/${idl}
             -d ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/${idl}.idl
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${idl}.idl ${TRACKGYM_IDL_FILES}
     COMMENT "fastddsgen ${idl}.idl"
