@@ -53,9 +53,12 @@ add_subdirectory(replay_server)
 add_subdirectory(run)
 add_subdirectory(configs)
 add_subdirectory(launcher)
-# find_package(TrackGym): TrackGym::core, TrackGym::sim (the environment), TrackGym::policy (the network).
+# find_package(TrackGym): TrackGym::core, TrackGym::sim (the environment), TrackGym::policy (the network),
+# TrackGym::policy_loader (a checkpoint's policy); see cmake/TrackGymConfig.cmake.in.
 include(CMakePackageConfigHelpers)
 install(EXPORT TrackGymTargets NAMESPACE TrackGym:: DESTINATION lib/cmake/TrackGym)
+# The services over Fast DDS: find_package(TrackGym COMPONENTS services).
+install(EXPORT TrackGymServicesTargets NAMESPACE TrackGym:: DESTINATION lib/cmake/TrackGym)
 set(TRACKGYM_DATA_INSTALL_DIR share/trackgym)
 configure_package_config_file(cmake/TrackGymConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/TrackGymConfig.cmake
                               INSTALL_DESTINATION lib/cmake/TrackGym PATH_VARS TRACKGYM_DATA_INSTALL_DIR)

@@ -4,7 +4,8 @@
 
 # The actor's config alone, without LibTorch.
 add_library(trackgym_actor_config STATIC src/actor_config.cc)
-target_include_directories(trackgym_actor_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_actor_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                         $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_actor_config PUBLIC trackgym_policy_config)
 trackgym_strict_warnings(trackgym_actor_config)
 
@@ -15,7 +16,8 @@ add_library(trackgym_actor STATIC
   src/run_seeds.cc
   src/sequence_builder.cc
   src/weights_follower.cc)
-target_include_directories(trackgym_actor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_actor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_learner_config trackgym_policy
   trackgym_policy_message)
 trackgym_strict_warnings(trackgym_actor)
@@ -29,3 +31,12 @@ add_executable(trackgym-actor tools/trackgym_actor_main.cc)
 target_link_libraries(trackgym-actor PRIVATE trackgym_actor_service trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(trackgym-actor)
 install(TARGETS trackgym-actor RUNTIME DESTINATION bin)
+
+# TrackGym::actor_config, TrackGym::actor, TrackGym::actor_service for
+# find_package(TrackGym COMPONENTS services) users.
+set_target_properties(trackgym_actor_config PROPERTIES EXPORT_NAME actor_config)
+set_target_properties(trackgym_actor PROPERTIES EXPORT_NAME actor)
+set_target_properties(trackgym_actor_service PROPERTIES EXPORT_NAME actor_service)
+install(TARGETS trackgym_actor_config trackgym_actor trackgym_actor_service EXPORT TrackGymServicesTargets
+        ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)

@@ -41,13 +41,16 @@ add_library(trackgym_transport STATIC
   transport/src/message_validation.cc
   transport/src/process_status.cc
   transport/src/security_files.cc)
-target_include_directories(trackgym_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/transport/include)
+target_include_directories(trackgym_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/transport/include>
+                                                      $<INSTALL_INTERFACE:include>)
 target_compile_definitions(trackgym_transport PRIVATE
   TRACKGYM_SOURCE_DEPLOY_DIR="${TRACKGYM_SOURCE_DEPLOY_DIR}")
 target_link_libraries(trackgym_transport PUBLIC trackgym_core trackgym_idl fastrtps fastcdr
   PRIVATE zstd::libzstd_shared)
-set_target_properties(trackgym_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(trackgym_transport PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME transport)
 trackgym_strict_warnings(trackgym_transport)
+install(TARGETS trackgym_transport EXPORT TrackGymServicesTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY transport/include/ DESTINATION include)
 
 install(FILES ${TRACKGYM_SOURCE_DEPLOY_DIR}/dds/trackgym_profiles.xml
         DESTINATION share/trackgym)

@@ -31,7 +31,10 @@ endforeach()
 
 add_library(trackgym_idl STATIC ${gen_sources})
 target_include_directories(trackgym_idl PUBLIC
-  ${CMAKE_CURRENT_BINARY_DIR}/generated
-  ${gen_dir})   # generated code includes its siblings by bare name
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<BUILD_INTERFACE:${gen_dir}>   # generated code includes its siblings by bare name
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/trackgym/msg>)
 target_link_libraries(trackgym_idl PUBLIC fastcdr fastrtps)
-set_target_properties(trackgym_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(trackgym_idl PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME idl)
+install(TARGETS trackgym_idl EXPORT TrackGymServicesTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY ${gen_dir}/ DESTINATION include/trackgym/msg FILES_MATCHING PATTERN "*.h")

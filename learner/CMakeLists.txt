@@ -4,9 +4,18 @@
 
 # The configs alone, without LibTorch, for any component that reads them.
 add_library(trackgym_learner_config STATIC src/learner_config.cc src/training_config.cc)
-target_include_directories(trackgym_learner_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_learner_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_learner_config PUBLIC trackgym_policy_config)
 trackgym_strict_warnings(trackgym_learner_config)
+
+# A checkpoint's policy without a learner (LoadPolicy), and the checkpoint
+# files' verification the learner shares; no DDS.
+add_library(trackgym_policy_loader STATIC src/checkpoint_files.cc src/load_policy.cc)
+target_include_directories(trackgym_policy_loader PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                         $<INSTALL_INTERFACE:include>)
+target_link_libraries(trackgym_policy_loader PUBLIC trackgym_policy PRIVATE trackgym_learner_config)
+trackgym_strict_warnings(trackgym_policy_loader)
 
 add_library(trackgym_learning STATIC
   src/batch_builder.cc
@@ -14,9 +23,10 @@ add_library(trackgym_learning STATIC
   src/learner_checkpoint.cc
   src/r2d2_learner.cc
   src/sequence_targets.cc)
-target_include_directories(trackgym_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_learning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
 # The batch builder reads the replay's sample batches (msg::SampleBatch) directly.
-target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_policy trackgym_transport)
+target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_policy_loader trackgym_transport)
 trackgym_strict_warnings(trackgym_learning)
 
 # The learner process's service, over a LearnerLink (DDS or a test's).
@@ -28,3 +38,14 @@ add_executable(trackgym-learner tools/trackgym_learner_main.cc)
 target_link_libraries(trackgym-learner PRIVATE trackgym_learner_service trackgym_run CLI11::CLI11)
 trackgym_strict_warnings(trackgym-learner)
 install(TARGETS trackgym-learner RUNTIME DESTINATION bin)
+
+# TrackGym::policy_loader (with the config it reads a checkpoint's state with)
+# for find_package(TrackGym) users; TrackGym::learning and
+# TrackGym::learner_service with COMPONENTS services.
+set_target_properties(trackgym_learner_config PROPERTIES EXPORT_NAME learner_config)
+set_target_properties(trackgym_policy_loader PROPERTIES EXPORT_NAME policy_loader)
+set_target_properties(trackgym_learning PROPERTIES EXPORT_NAME learning)
+set_target_properties(trackgym_learner_service PROPERTIES EXPORT_NAME learner_service)
+install(TARGETS trackgym_learner_config trackgym_policy_loader EXPORT TrackGymTargets ARCHIVE DESTINATION lib)
+install(TARGETS trackgym_learning trackgym_learner_service EXPORT TrackGymServicesTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)

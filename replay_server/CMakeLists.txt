@@ -3,7 +3,8 @@
 
 # The replay's config sections alone, for any component that reads them.
 add_library(trackgym_replay_config STATIC src/replay_config.cc src/table_config.cc)
-target_include_directories(trackgym_replay_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_replay_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_replay_config PUBLIC trackgym_core)
 trackgym_strict_warnings(trackgym_replay_config)
 
@@ -18,7 +19,8 @@ add_library(trackgym_replay STATIC
   src/table.cc
   src/table_restore.cc
   src/uniform_sampler.cc)
-target_include_directories(trackgym_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(trackgym_replay PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_replay PUBLIC trackgym_replay_config trackgym_transport)
 trackgym_strict_warnings(trackgym_replay)
 
@@ -31,3 +33,10 @@ add_executable(trackgym-play tools/trackgym_play_main.cc)
 target_link_libraries(trackgym-play PRIVATE trackgym_replay CLI11::CLI11)
 trackgym_strict_warnings(trackgym-play)
 install(TARGETS trackgym-play RUNTIME DESTINATION bin)
+
+# TrackGym::replay_config and TrackGym::replay for find_package(TrackGym
+# COMPONENTS services) users.
+set_target_properties(trackgym_replay_config PROPERTIES EXPORT_NAME replay_config)
+set_target_properties(trackgym_replay PROPERTIES EXPORT_NAME replay)
+install(TARGETS trackgym_replay_config trackgym_replay EXPORT TrackGymServicesTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)

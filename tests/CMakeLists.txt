@@ -190,4 +190,5 @@ endif()
 add_test(NAME install.FromOutsideTheTree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  "$<$<TARGET_EXISTS:_trackgym>:${Python_EXECUTABLE}>")
-set_tests_properties(install.FromOutsideTheTree PROPERTIES TIMEOUT 600)
+# It trains a short cluster, whose shared-memory files the cluster tests would see.
+set_tests_properties(install.FromOutsideTheTree PROPERTIES TIMEOUT 600 RESOURCE_LOCK dev_shm)

@@ -1,15 +1,14 @@
-// R2d2Learner checkpoints: atomic directories with a MANIFEST written last;
-// the policy one holds (load_policy.h).
+// R2d2Learner checkpoints: atomic directories with a MANIFEST written last
+// (their files: checkpoint_files.h).
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "checkpoint_files.h"
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
-#include "trackgym/learner/load_policy.h"
 #include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/policy/network_weights.h"
 
@@ -19,90 +18,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kManifest = "MANIFEST";
-// Every checkpoint has these; one with policy averaging also kAveraged.
-const char* const kFiles[] = {"online.pt", "target.pt", "optimizer.pt", "state.yaml"};
-constexpr const char* kAveraged = "averaged.pt";
-
-struct Counters {
-  int64_t updates = 0;
-  std::string architecture;
-  template <typename A> void Serialize(A* a) {
-    a->Visit("updates", &updates);
-    a->Visit("architecture", &architecture);
-  }
-  void Validate() const {}
-};
-
-struct CheckpointState {
-  Counters counters;
-  policy::ModelConfig model;
-  LearningConfig learning;
-  template <typename A> void Serialize(A* a) {
-    a->Visit("counters", &counters);
-    a->Visit("model", &model);
-    a->Visit("learning", &learning);
-  }
-  void Validate() const {
-    model.Validate();
-    learning.Validate();
-  }
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
 // The bytes torch::save writes for `value` (a module or an optimizer).
 template <typename T>
 std::string Serialized(const T& value) {
   std::ostringstream out;
   torch::save(value, out);
   return out.str();
-}
-
-// kOk when every file listed in the MANIFEST has its recorded size and CRC.
-Status VerifyManifest(const fs::path& dir) {
-  if (!fs::is_regular_file(dir / kManifest)) {
-    return Status::DataLoss("checkpoint " + dir.string() + " is incomplete (no MANIFEST)");
-  }
-  std::istringstream manifest(ReadFile(dir / kManifest));
-  size_t listed = 0;
-  for (std::string name; manifest >> name;) {
-    uint64_t size = 0;
-    uint32_t crc = 0;
-    manifest >> size >> std::hex >> crc >> std::dec;
-    const std::string data = fs::is_regular_file(dir / name) ? ReadFile(dir / name) : std::string();
-    if (data.size() != size || Crc32(data.data(), data.size()) != crc) {
-      return Status::DataLoss("checkpoint " + dir.string() + ": " + name + " is truncated or corrupt");
-    }
-    listed += name == kAveraged ? 0 : 1;
-  }
-  if (listed != std::size(kFiles)) {
-    return Status::DataLoss("checkpoint " + dir.string() + ": MANIFEST is incomplete");
-  }
-  return Status::Ok();
-}
-
-// The verified state of the checkpoint in `dir`, for a network like `network`.
-Status ReadCheckpointState(const fs::path& dir, const policy::QNetwork& network, const policy::ModelConfig& model,
-                           CheckpointState* state) {
-  if (Status s = VerifyManifest(dir); !s.ok()) return s;
-  try {
-    *state = LoadConfig<CheckpointState>((dir / "state.yaml").string());
-  } catch (const ConfigError& e) {
-    return Status::DataLoss(std::string("checkpoint state: ") + e.what());
-  }
-  if (state->counters.architecture != policy::ArchitectureSignature(network)) {
-    return Status::InvalidArgument("checkpoint " + dir.string() + " holds a network of " +
-                                   policy::NetworkShape(state->model) + " (" + state->counters.architecture +
-                                   "); this run's network is " + policy::NetworkShape(model) + " (" +
-                                   policy::ArchitectureSignature(network) + ")");
-  }
-  return Status::Ok();
 }
 
 }  // namespace
@@ -124,7 +45,7 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
     files.emplace_back("online.pt", Serialized(online_));
     files.emplace_back("target.pt", Serialized(target_));
     files.emplace_back("optimizer.pt", Serialized(*optimizer_));
-    if (averaged_) files.emplace_back(kAveraged, Serialized(averaged_));
+    if (averaged_) files.emplace_back(kAveragedWeights, Serialized(averaged_));
   } catch (const c10::Error& e) {
     return fail(Status::Internal(std::string("saving checkpoint: ") + e.what_without_backtrace()));
   }
@@ -141,7 +62,7 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
     manifest << name << " " << bytes.size() << " " << crc << "\n";
   }
   // Last: a checkpoint without a complete MANIFEST is never used.
-  if (Status s = WriteFileDurably(tmp + "/" + kManifest, manifest.str()); !s.ok()) return fail(s);
+  if (Status s = WriteFileDurably(tmp + "/" + kCheckpointManifest, manifest.str()); !s.ok()) return fail(s);
   return PublishDirectory(tmp, path);
 }
 
@@ -176,8 +97,8 @@ Status R2d2Learner::LoadCheckpoint(const std::string& path) {
     if (averaged_) {
       averaged = policy::QNetwork(model_);
       // A checkpoint of a run without averaging starts the average at its online weights.
-      if (fs::exists(dir / kAveraged)) {
-        torch::load(averaged, (dir / kAveraged).string());
+      if (fs::exists(dir / kAveragedWeights)) {
+        torch::load(averaged, (dir / kAveragedWeights).string());
       } else {
         policy::CopyParameters(online, averaged);
       }
@@ -194,23 +115,6 @@ Status R2d2Learner::LoadCheckpoint(const std::string& path) {
   averaged_ = averaged;
   optimizer_ = std::move(optimizer);
   updates_ = state.counters.updates;
-  return Status::Ok();
-}
-
-Status LoadPolicy(const std::string& checkpoint, const policy::ModelConfig& model, uint64_t seed,
-                  LoadedPolicy* out) {
-  const fs::path dir(checkpoint);
-  auto acting = std::make_unique<policy::ActingPolicy>(model, seed);
-  CheckpointState state;
-  if (Status s = ReadCheckpointState(dir, acting->network(), model, &state); !s.ok()) return s;
-  const fs::path weights = fs::exists(dir / kAveraged) ? dir / kAveraged : dir / "online.pt";
-  try {
-    torch::load(acting->network(), weights.string());
-  } catch (const c10::Error& e) {
-    return Status::DataLoss(std::string("checkpoint ") + checkpoint + ": " + e.what_without_backtrace());
-  }
-  out->policy = std::move(acting);
-  out->updates = state.counters.updates;
   return Status::Ok();
 }
 

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The installed TrackGym, used from outside its tree: `cmake --install` into a
 # temporary prefix, a consumer project built with find_package(TrackGym) that
-# steps the env and acts in it with the installed Q-network, the installed executables run from another directory with
-# presets found by name in <prefix>/share/trackgym, and the installed Python
-# package. Usage: install_test.sh BUILD_DIR SOURCE_DIR [PYTHON] (no Python: no Python module built)
+# steps the env and acts in it with the installed Q-network, and composes a
+# replay server and an actor over DDS (COMPONENTS services), the installed executables run from another directory with
+# presets found by name in <prefix>/share/trackgym (a short training cluster
+# among them, whose checkpoint the consumer then loads), and the installed
+# Python package. Usage: install_test.sh BUILD_DIR SOURCE_DIR [PYTHON] (no Python: no Python module built)
 set -euo pipefail
 build="$1" source="$2" python="${3:-}"
 work="$(mktemp -d)"
@@ -16,7 +18,9 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$wor
 for f in bin/trackgym bin/trackgym-sim bin/trackgym-actor bin/trackgym-learner bin/trackgym-replay \
          share/trackgym/trackgym_profiles.xml share/trackgym/configs/basic.yaml share/trackgym/configs/complex.yaml \
          lib/cmake/TrackGym/TrackGymConfig.cmake include/trackgym/sim/drone_env.h lib/libtrackgym_sim.a \
-         include/trackgym/policy/acting_policy.h lib/libtrackgym_policy.a; do
+         include/trackgym/policy/acting_policy.h lib/libtrackgym_policy.a include/trackgym/learner/load_policy.h \
+         lib/libtrackgym_policy_loader.a lib/cmake/TrackGym/TrackGymServicesTargets.cmake include/trackgym/msg/Experience.h \
+         include/trackgym/actor/actor_service.h include/trackgym/replay/replay_service.h lib/libtrackgym_actor_service.a; do
   [[ -e "$prefix/$f" ]] || fail "$f was not installed"
 done
 
@@ -29,7 +33,13 @@ echo "consumer: $out"
 out="$("$work/consumer/act_policy")"
 [[ "$out" =~ ^acted\ [0-9]+\ steps:\ (intercepted|collision|geofence|return_cutoff|time_limit) ]] || fail "the policy consumer's episode ended '$out'"
 echo "policy consumer: $out"
-[[ ! -e "$prefix/include/trackgym/policy/weights_message.h" ]] || fail "a header of the DDS part was installed without its library"
+# Services of the user's own process: a replay server and an actor over DDS
+# (domains 195 and 196 are this test's: tests/support/test_domains.h).
+out="$("$work/consumer/serve_and_act" "$prefix/share/trackgym/configs/basic.yaml" 196 2 2> "$work/serve.log")" \
+  || { tail -20 "$work/serve.log"; fail "the services consumer failed: '$out'"; }
+out="${out##*$'\n'}"  # its last line; the services log above it
+[[ "$out" =~ ^replay\ holds\ [1-9][0-9]*\ sequences\ .*from\ 2\ episodes$ ]] || fail "the services consumer: '$out'"
+echo "services consumer: $out"
 
 # From a directory with no configs/: the installed presets, found by name.
 mkdir "$work/elsewhere" && cd "$work/elsewhere"
@@ -42,6 +52,21 @@ if "$prefix/bin/trackgym-sim" --config no_such_preset --episodes 1 > "$work/bad.
   fail "an unknown preset was accepted"
 fi
 grep -q "no_such_preset" "$work/bad.log" || fail "the error does not name the preset: $(cat "$work/bad.log")"
+
+# A training cluster of the installed executables (presets and DDS profiles
+# found from the prefix); its final learner checkpoint acts in the consumer
+# through TrackGym::policy_loader.
+"$prefix/bin/trackgym" train --config short --actors 1 --duration 20s --run-dir "$work/elsewhere/run" \
+  --set transport.domain_id=195 \
+  > "$work/train.log" 2>&1 || { tail -20 "$work/train.log"; fail "trackgym train from outside the tree"; }
+checkpoint="$(ls -d "$work/elsewhere/run/checkpoints/checkpoint-"* 2>/dev/null | sort -V | tail -1)"
+[[ -n "$checkpoint" ]] || { tail -20 "$work/train.log"; fail "the installed cluster wrote no learner checkpoint"; }
+out="$("$work/consumer/act_policy" "$checkpoint")" || fail "the policy consumer did not load $checkpoint"
+[[ "$out" =~ \(weights\ of\ update\ ${checkpoint##*-}\)$ ]] || fail "the policy consumer acted with other weights: '$out'"
+echo "policy consumer, trained: $out"
+# TrackGym::policy_loader and TrackGym::sim are usable without DDS.
+bash "$source/tests/support/needs_none_of.sh" "$work/consumer/act_policy" libfastrtps libfastcdr \
+  || fail "the policy consumer needs Fast DDS"
 
 [[ -z "$python" ]] || PYTHONPATH="$prefix/lib/python3/dist-packages" "$python" -c "
 import trackgym

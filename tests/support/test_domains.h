@@ -39,4 +39,7 @@ inline constexpr int kTrainCluster = 192;
 // python/tests/test_policy.py trains on this one (it cannot include this header).
 inline constexpr int kPythonPolicy = 193;
 inline constexpr int kPlayStop = 194;
+// tests/install/install_test.sh trains on the first and composes services on the second.
+inline constexpr int kInstalledTrain = 195;
+inline constexpr int kInstalledServices = 196;
 }  // namespace trackgym::testing::domains

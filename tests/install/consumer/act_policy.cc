@@ -1,8 +1,10 @@
 // Acts in the installed environment with the installed network library: the
-// basic preset's Q-network (fresh weights) chooses every action of an episode
-// from the env's observations, stacked as an actor stacks them (the frame
-// contract: depth quantised to 16 bits, the first frame repeated to fill a
-// stack); prints how the episode ended.
+// basic preset's Q-network — fresh weights, or those of the learner checkpoint
+// given as the argument (TrackGym::policy_loader) — chooses every action of an
+// episode from the env's observations, stacked as an actor stacks them (the
+// frame contract: depth quantised to 16 bits, the first frame repeated to
+// fill a stack); prints how the episode ended.
+//   act_policy [CHECKPOINT]
 #include <torch/torch.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "trackgym/common/config_loader.h"
+#include "trackgym/learner/load_policy.h"
 #include "trackgym/policy/acting_policy.h"
 #include "trackgym/policy/observation_tensors.h"
 #include "trackgym/sim/drone_env.h"
@@ -58,14 +61,23 @@ class FrameStacks {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   torch::set_num_threads(1);
   const char* preset = TRACKGYM_PRESETS_DIR "/basic.yaml";
   const YAML::Node root = YAML::LoadFile(preset);
   const auto env_config = LoadConfigFromYaml<sim::EnvConfig>(root["env"], preset);
   const auto model = LoadConfigFromYaml<policy::ModelConfig>(root["model"], preset);
   sim::DroneEnv env(env_config);
-  policy::ActingPolicy acting(model, /*seed=*/1);
+  learner::LoadedPolicy loaded;
+  if (argc > 1) {
+    if (const Status s = learner::LoadPolicy(argv[1], model, /*seed=*/1, &loaded); !s.ok()) {
+      std::fprintf(stderr, "act_policy: %s\n", s.ToString().c_str());
+      return 1;
+    }
+  } else {
+    loaded.policy = std::make_unique<policy::ActingPolicy>(model, /*seed=*/1);
+  }
+  policy::ActingPolicy& acting = *loaded.policy;
   FrameStacks stacks(model.frame_stack, env_config.camera.max_depth);
   stacks.Push(env.Reset(1));
   acting.BeginEpisode();
@@ -77,6 +89,7 @@ int main() {
     r = env.Step(chosen.action);
     stacks.Push(r.observation);
   } while (!r.terminated && !r.truncated);
-  std::printf("acted %d steps: %s\n", r.info.step, TerminationName(r.info.termination));
+  std::printf("acted %d steps: %s (weights of update %lld)\n", r.info.step, TerminationName(r.info.termination),
+              static_cast<long long>(loaded.updates));
   return 0;
 }
