@@ -7,13 +7,13 @@
 //   actor_steps --config configs/basic.yaml [--steps 3000] [--epsilon 0.4]
 
 #include <CLI/CLI.hpp>
-#include <torch/torch.h>
 
 #include <chrono>
 #include <cstdio>
 
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/config_loader.h"
+#include "trackgym/policy/libtorch_settings.h"
 #include "trackgym/run/run_config.h"
 
 int main(int argc, char** argv) {
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   using namespace trackgym;
   const auto config = LoadConfig<run::RunConfig>(config_path, {});
-  torch::set_num_threads(1);
+  trackgym::policy::SetComputeThreads(1);
   actor::EpisodeRunner runner(run::EpisodeSections(config), 0, 1);
   size_t sequences = 0;
   actor::EpisodeHooks hooks;

@@ -13,6 +13,7 @@ trackgym_strict_warnings(trackgym_policy_config)
 # includes <torch/torch.h>: ~20 s and ~1.2 GB to compile).
 add_library(trackgym_policy STATIC
   src/acting_policy.cc
+  src/libtorch_settings.cc
   src/network_weights.cc
   src/observation_tensors.cc
   src/q_network.cc)

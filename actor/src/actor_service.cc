@@ -96,7 +96,7 @@ bool ActorService::ApplyNewestWeights(std::chrono::milliseconds wait) {
   const uint64_t version = newest->version();
   const uint64_t published_ns = newest->publish_time_ns();
   const uint64_t newest_step = newest->learner_step();
-  if (Status s = runner_.policy().LoadWeights(policy::FromWeightsMessage(std::move(*newest))); !s.ok()) {
+  if (Status s = runner_.LoadWeights(policy::FromWeightsMessage(std::move(*newest))); !s.ok()) {
     spdlog::error("{}: refused weights version {}: {}", instance_, version, s.ToString());
     return false;
   }

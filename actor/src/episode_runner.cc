@@ -2,6 +2,9 @@
 
 #include <chrono>
 
+#include "trackgym/actor/frame_history.h"
+#include "trackgym/policy/acting_policy.h"
+
 namespace trackgym::actor {
 namespace {
 
@@ -37,22 +40,26 @@ SequenceBuilderConfig BuilderConfig(const EpisodeConfig& config, const policy::M
 EpisodeRunner::EpisodeRunner(const EpisodeConfig& config, int actor_id, uint64_t policy_seed)
     : model_(learner::AlgorithmModel(config.model, config.learner)),
       env_(config.env),
-      policy_(model_, policy_seed, config.actor.exploration_options()),
+      policy_(std::make_unique<policy::ActingPolicy>(model_, policy_seed, config.actor.exploration_options())),
       encoder_(config.env.camera.max_depth, model_.use_rgb, config.actor.zstd_level),
-      history_(model_),
+      history_(std::make_unique<FrameHistory>(model_)),
       builder_(BuilderConfig(config, model_, actor_id)) {}
+
+EpisodeRunner::~EpisodeRunner() = default;
+
+Status EpisodeRunner::LoadWeights(const policy::WeightsBlob& blob) { return policy_->LoadWeights(blob); }
 
 std::optional<sim::StepResult> EpisodeRunner::Run(uint64_t episode_id, uint64_t seed, double epsilon,
                                                   const EpisodeHooks& hooks) {
   EncodedObservation observation = encoder_.Encode(env_.Reset(seed));
-  history_.Reset(observation);
-  policy::RecurrentState state = policy_.InitialState();
-  policy_.BeginEpisode();
+  history_->Reset(observation);
+  policy::RecurrentState state = policy_->InitialState();
+  policy_->BeginEpisode();
   builder_.Begin(episode_id, std::move(observation), Flatten(state));
   while (true) {
     const uint64_t weights_version = hooks.before_act();
     const auto act_start = Clock::now();
-    policy::ActResult act = policy_.Act(history_.Input(), state, epsilon);
+    policy::ActResult act = policy_->Act(history_->Input(), state, epsilon);
     act_s_ += Seconds(Clock::now() - act_start);
     if (!hooks.publish(builder_.Act(act.q_values, act.action, weights_version))) return std::nullopt;
     const auto env_start = Clock::now();
@@ -60,10 +67,10 @@ std::optional<sim::StepResult> EpisodeRunner::Run(uint64_t episode_id, uint64_t 
     env_s_ += Seconds(Clock::now() - env_start);
     ++env_steps_;
     EncodedObservation next = encoder_.Encode(step.observation);
-    history_.Push(next);
+    history_->Push(next);
     const StepEnd end = step.terminated ? StepEnd::kTerminated : step.truncated ? StepEnd::kTruncated : StepEnd::kNone;
     std::vector<float> next_q;
-    if (end == StepEnd::kTruncated) next_q = policy_.Act(history_.Input(), act.state, 0).q_values;
+    if (end == StepEnd::kTruncated) next_q = policy_->Act(history_->Input(), act.state, 0).q_values;
     if (!hooks.publish(builder_.Step(static_cast<float>(step.reward), end, std::move(next), Flatten(act.state),
                                      next_q))) {
       return std::nullopt;

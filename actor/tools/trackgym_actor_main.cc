@@ -9,7 +9,6 @@
 // Stops on SIGINT/SIGTERM (after the current step) or after --max-episodes.
 
 #include <CLI/CLI.hpp>
-#include <torch/torch.h>
 
 #include <cstdio>
 #include <memory>
@@ -22,6 +21,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/dds_participant.h"
 #include "trackgym/common/memory_reuse.h"
+#include "trackgym/policy/libtorch_settings.h"
 #include "trackgym/run/run_config.h"
 
 namespace trackgym::actor {
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     if (!discovery.empty()) overrides.push_back("transport.discovery_server=" + discovery);
     const auto config = trackgym::LoadConfigOrDefaults<trackgym::run::RunConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-actor-" + std::to_string(options.actor_id));
-    torch::set_num_threads(1);
+    trackgym::policy::SetComputeThreads(1);
     trackgym::actor::ActorApp app(config, options);
     return trackgym::RunUntilShutdownSignal(app);
   });

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/learner/load_policy.h"

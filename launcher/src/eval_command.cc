@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/run/preset_path.h"

@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "trackgym/actor/episode_runner.h"
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/run_directory_lock.h"

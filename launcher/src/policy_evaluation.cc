@@ -4,6 +4,7 @@
 
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/sim/drone_env.h"
 #include "trackgym/sim/episode_recorder.h"
 

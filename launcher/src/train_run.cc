@@ -13,7 +13,7 @@
 #include "trackgym/common/security_files.h"
 #include "trackgym/run/preset_path.h"
 #include "trackgym/launcher/checkpoint_paths.h"
-#include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/learner/verify_checkpoint.h"
 #include "trackgym/replay/experience_log.h"
 
 namespace trackgym::launcher {
@@ -71,8 +71,8 @@ TrainRun PrepareTrainRun(const TrainOptions& options) {
     run.config = LoadConfig<run::RunConfig>(run::ResolvePreset(options.config_path, "--config"), CommandLineOverrides(options));
     if (!run.config.training.init_from.empty()) {
       // Refused here, before anything starts, rather than by the learner later.
-      learner::R2d2Learner probe(run.config.model, run.config.learner);
-      if (Status s = probe.LoadWeights(run.config.training.init_from); !s.ok()) {
+      const policy::ModelConfig model = run::ActingModel(run.config);
+      if (Status s = learner::VerifyCheckpoint(run.config.training.init_from, model); !s.ok()) {
         throw std::runtime_error("--init-from: " + s.message());
       }
     }

@@ -19,7 +19,6 @@
 
 #include <CLI/CLI.hpp>
 #include <signal.h>
-#include <torch/torch.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -39,6 +38,7 @@
 #include "trackgym/launcher/joined_actors.h"
 #include "trackgym/launcher/train_cluster.h"
 #include "trackgym/launcher/train_run.h"
+#include "trackgym/policy/libtorch_settings.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
   return trackgym::RunMain("trackgym", [&] {
-    torch::set_num_threads(1);
+    trackgym::policy::SetComputeThreads(1);
     if (train_cmd->parsed()) {
       trackgym::InitLogging({}, "trackgym-train");
       TrainCluster cluster(PrepareTrainRun(train), train,

@@ -6,7 +6,6 @@
 
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/policy/network_weights.h"
 
 namespace trackgym::learner {
 
@@ -46,7 +45,7 @@ Status VerifyManifest(const fs::path& dir) {
 
 }  // namespace
 
-Status ReadCheckpointState(const fs::path& dir, const policy::QNetwork& network, const policy::ModelConfig& model,
+Status ReadCheckpointState(const fs::path& dir, const std::string& architecture, const policy::ModelConfig& model,
                            CheckpointState* state) {
   if (Status s = VerifyManifest(dir); !s.ok()) return s;
   try {
@@ -54,11 +53,10 @@ Status ReadCheckpointState(const fs::path& dir, const policy::QNetwork& network,
   } catch (const ConfigError& e) {
     return Status::DataLoss(std::string("checkpoint state: ") + e.what());
   }
-  if (state->counters.architecture != policy::ArchitectureSignature(network)) {
+  if (state->counters.architecture != architecture) {
     return Status::InvalidArgument("checkpoint " + dir.string() + " holds a network of " +
                                    policy::NetworkShape(state->model) + " (" + state->counters.architecture +
-                                   "); this run's network is " + policy::NetworkShape(model) + " (" +
-                                   policy::ArchitectureSignature(network) + ")");
+                                   "); this run's network is " + policy::NetworkShape(model) + " (" + architecture + ")");
   }
   return Status::Ok();
 }

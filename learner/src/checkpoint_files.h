@@ -9,7 +9,6 @@
 #include "trackgym/common/status.h"
 #include "trackgym/learner/learner_config.h"
 #include "trackgym/policy/model_config.h"
-#include "trackgym/policy/q_network.h"
 
 namespace trackgym::learner {
 
@@ -44,11 +43,11 @@ struct CheckpointState {
   }
 };
 
-// The verified state of the checkpoint in `dir`, for a network like `network`
-// (of shape `model`): kDataLoss when a file the MANIFEST lists is missing,
+// The verified state of the checkpoint in `dir`, for a network of shape
+// `model` whose policy::ArchitectureSignature is `architecture`: kDataLoss when a file the MANIFEST lists is missing,
 // truncated or corrupt, or the MANIFEST itself is; kInvalidArgument, naming
 // both shapes, when it holds another network. Reads every listed file.
-Status ReadCheckpointState(const std::filesystem::path& dir, const policy::QNetwork& network,
+Status ReadCheckpointState(const std::filesystem::path& dir, const std::string& architecture,
                            const policy::ModelConfig& model, CheckpointState* state);
 
 }  // namespace trackgym::learner

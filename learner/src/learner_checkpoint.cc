@@ -69,7 +69,7 @@ Status R2d2Learner::SaveCheckpoint(const std::string& path) const {
 Status R2d2Learner::LoadWeights(const std::string& path) {
   const fs::path dir(path);
   CheckpointState state;
-  if (Status s = ReadCheckpointState(dir, online_, model_, &state); !s.ok()) return s;
+  if (Status s = ReadCheckpointState(dir, policy::ArchitectureSignature(online_), model_, &state); !s.ok()) return s;
   policy::QNetwork online(model_), target(model_);
   try {
     torch::load(online, (dir / "online.pt").string());
@@ -86,7 +86,7 @@ Status R2d2Learner::LoadWeights(const std::string& path) {
 Status R2d2Learner::LoadCheckpoint(const std::string& path) {
   const fs::path dir(path);
   CheckpointState state;
-  if (Status s = ReadCheckpointState(dir, online_, model_, &state); !s.ok()) return s;
+  if (Status s = ReadCheckpointState(dir, policy::ArchitectureSignature(online_), model_, &state); !s.ok()) return s;
   policy::QNetwork online(model_), target(model_), averaged{nullptr};
   auto optimizer = std::make_unique<torch::optim::Adam>(
       online->parameters(), torch::optim::AdamOptions(learning_.learning_rate).eps(learning_.adam_epsilon));

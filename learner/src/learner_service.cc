@@ -13,6 +13,7 @@
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/learner/batch_builder.h"
+#include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/policy/precision.h"
 #include "trackgym/policy/weights_message.h"
@@ -60,7 +61,7 @@ LearnerService::LearnerService(const LearnerServiceConfig& config, std::string r
       checkpoint_dir_(run_dir_ + "/checkpoints"),
       link_(link),
       timing_(timing),
-      learner_(config.model, config.learner),
+      learner_(std::make_unique<R2d2Learner>(config.model, config.learner)),
       curriculum_(config.training.curriculum, config.curriculum_level, config.curriculum_max_level),
       weights_dtype_(config.training.weights_dtype == "float16" ? BlobDtype::kFloat16 : BlobDtype::kFloat32),
       learning_rate_(config.learner.LearningRateAt(0)) {
@@ -75,6 +76,10 @@ LearnerService::LearnerService(const LearnerServiceConfig& config, std::string r
   }
 }
 
+LearnerService::~LearnerService() = default;
+
+uint64_t LearnerService::WeightsVersion() const { return static_cast<uint64_t>(learner_->updates()) + 1; }
+
 int LearnerService::Run(const StopToken& stop) {
   start_ = Clock::now();
   PublishWeights();
@@ -82,7 +87,7 @@ int LearnerService::Run(const StopToken& stop) {
   while (!stop.stopped() && !link_->ReplayServerFound(500ms)) {
   }
   if (stop.stopped()) return Finish();
-  spdlog::info("learner: replay server found; training from update {}", learner_.updates());
+  spdlog::info("learner: replay server found; training from update {}", learner_->updates());
   RequestBatches(static_cast<uint32_t>(config_.training.prefetch_batches));
   auto last_batch = Clock::now();
   auto next_checkpoint = FirstCheckpointAfter(Clock::now(), config_.training.checkpoint_period_s);
@@ -115,14 +120,14 @@ int LearnerService::Run(const StopToken& stop) {
 
 bool LearnerService::Finished() const {
   const TrainingConfig& t = config_.training;
-  return (t.max_updates > 0 && learner_.updates() >= t.max_updates) ||
+  return (t.max_updates > 0 && learner_->updates() >= t.max_updates) ||
          (t.max_episodes > 0 && episodes_ >= t.max_episodes);
 }
 
 void LearnerService::InitialWeights() {
   const std::string& from = config_.training.init_from;
   if (from.empty()) return;
-  if (Status s = learner_.LoadWeights(from); !s.ok()) {
+  if (Status s = learner_->LoadWeights(from); !s.ok()) {
     throw std::runtime_error("training.init_from " + from + ": " + s.ToString());
   }
   spdlog::info("initial network weights from {}", from);
@@ -137,7 +142,7 @@ bool LearnerService::Resume() {
   }
   Status refused;
   const std::string latest = LoadNewestCheckpoint(
-      checkpoint_dir_, kCheckpointMarker, [&](const std::string& path) { return learner_.LoadCheckpoint(path); },
+      checkpoint_dir_, kCheckpointMarker, [&](const std::string& path) { return learner_->LoadCheckpoint(path); },
       &refused);
   if (latest.empty()) throw std::runtime_error("--resume: no checkpoint in " + checkpoint_dir_ + " loads: " + refused.ToString());
   const std::string state_file = run_dir_ + "/training_state.yaml";
@@ -147,14 +152,14 @@ bool LearnerService::Resume() {
                                     config_.curriculum_max_level, static_cast<uint64_t>(state.episodes));
     episodes_ = state.episodes;
   }
-  spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_.updates(),
+  spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_->updates(),
                episodes_, curriculum_.level());
   return true;
 }
 
 void LearnerService::PublishWeights() {
-  msg::Weights w = policy::ToWeightsMessage(policy::ExportWeights(learner_.online(), weights_dtype_), WeightsVersion(),
-                                    static_cast<uint64_t>(learner_.updates()));
+  msg::Weights w = policy::ToWeightsMessage(policy::ExportWeights(learner_->online(), weights_dtype_), WeightsVersion(),
+                                    static_cast<uint64_t>(learner_->updates()));
   w.learner_incarnation(incarnation_);
   if (Status s = link_->PublishWeights(w); !s.ok()) spdlog::warn("weights broadcast: {}", s.ToString());
   weights_version_ = w.version();
@@ -181,13 +186,13 @@ void LearnerService::RequestBatches(uint32_t credits) {
 
 void LearnerService::Train(const msg::SampleBatch& batch) {
   TrainingBatch training;
-  if (Status s = BuildTrainingBatch(batch, learner_.model_config(), config_.sequence_length, &training);
+  if (Status s = BuildTrainingBatch(batch, learner_->model_config(), config_.sequence_length, &training);
       !s.ok()) {
     ++bad_batches_;
     spdlog::error("dropped a batch: {}", s.ToString());
     return;
   }
-  const UpdateResult result = learner_.Update(training);
+  const UpdateResult result = learner_->Update(training);
   msg::PriorityUpdate update;
   update.schema_version(msg::WIRE_SCHEMA_VERSION);
   update.learner_id(kLearnerId);
@@ -235,11 +240,11 @@ void LearnerService::SaveEpisodeMarks() {
     const std::string path = run_dir_ + "/marks/episodes-" + std::to_string(mark);
     if (fs::exists(path)) continue;
     fs::create_directories(run_dir_ + "/marks");
-    if (Status s = learner_.SaveCheckpoint(path); !s.ok()) {
+    if (Status s = learner_->SaveCheckpoint(path); !s.ok()) {
       spdlog::error("episode-mark checkpoint {} failed: {}", path, s.ToString());
       continue;
     }
-    spdlog::info("episode-mark checkpoint {} (update {})", path, learner_.updates());
+    spdlog::info("episode-mark checkpoint {} (update {})", path, learner_->updates());
   }
 }
 
@@ -255,7 +260,7 @@ void LearnerService::MaybeReport() {
   if (elapsed < config_.training.status_period_s) return;
   const double n = std::max(1, period_.updates);
   const Counters counters{
-      {"updates", static_cast<double>(learner_.updates())},
+      {"updates", static_cast<double>(learner_->updates())},
       {"updates_per_s", period_.updates / elapsed},
       {"trained_steps_per_s", period_.learned_steps / elapsed},
       {"data_wait_fraction", std::min(1.0, period_.wait_s / elapsed)},
@@ -311,9 +316,9 @@ void LearnerService::SaveTrainingState() {
 }
 
 void LearnerService::Checkpoint() {
-  const std::string path = checkpoint_dir_ + "/checkpoint-" + std::to_string(learner_.updates());
+  const std::string path = checkpoint_dir_ + "/checkpoint-" + std::to_string(learner_->updates());
   if (fs::exists(path)) return;
-  if (Status s = learner_.SaveCheckpoint(path); !s.ok()) {
+  if (Status s = learner_->SaveCheckpoint(path); !s.ok()) {
     ++failed_checkpoints_;
     checkpoint_failing_ = true;
     spdlog::error("learner checkpoint failed: {}", s.ToString());
@@ -327,12 +332,12 @@ void LearnerService::Checkpoint() {
 
 int LearnerService::Finish() {
   DrainEpisodeResults();
-  if (learner_.updates() > 0) {
+  if (learner_->updates() > 0) {
     PublishWeights();
     Checkpoint();
   }
   FlushRecords();
-  spdlog::info("learner: {} updates", learner_.updates());
+  spdlog::info("learner: {} updates", learner_->updates());
   return 0;
 }
 

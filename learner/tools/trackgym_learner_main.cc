@@ -14,7 +14,6 @@
 // network weights.
 
 #include <CLI/CLI.hpp>
-#include <torch/torch.h>
 
 #include <memory>
 #include <string>
@@ -27,6 +26,7 @@
 #include "trackgym/run/run_config.h"
 #include "trackgym/learner/dds_learner_link.h"
 #include "trackgym/learner/learner_service.h"
+#include "trackgym/policy/libtorch_settings.h"
 
 namespace trackgym::learner {
 namespace {
@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   return trackgym::RunMain("trackgym-learner", [&] {
     const auto config = trackgym::LoadConfigOrDefaults<trackgym::run::RunConfig>(config_path, overrides);
     trackgym::InitLogging(config.logging, "trackgym-learner");
-    torch::set_num_threads(config.learner.threads);
-    torch::manual_seed(config.learner.seed);  // the networks' initial weights
+    trackgym::policy::SetComputeThreads(config.learner.threads);
+    trackgym::policy::SeedWeightInitialisation(config.learner.seed);
     trackgym::learner::LearnerApp app(config, run_dir, resume);
     return trackgym::RunUntilShutdownSignal(app);
   });

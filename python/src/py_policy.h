@@ -18,6 +18,7 @@
 #include "trackgym/run/run_config.h"
 #include "trackgym/launcher/checkpoint_paths.h"
 #include "trackgym/learner/load_policy.h"
+#include "trackgym/policy/acting_policy.h"
 
 namespace trackgym::python {
 

@@ -11,6 +11,7 @@
 #include "trackgym/actor/episode_runner.h"
 #include "trackgym/actor/run_seeds.h"
 #include "trackgym/common/message_validation.h"
+#include "trackgym/policy/libtorch_settings.h"
 #include "trackgym/run/run_config.h"
 
 namespace trackgym::actor {
@@ -135,7 +136,7 @@ TEST_F(EpisodeRunnerTest, ExtendedExplorationHoldsRandomActions) {
 // What actor `actor_id` of a run seeded `run_seed` does in its first
 // `episodes` episodes, as the actor process seeds them: every action and reward.
 std::vector<float> FirstEpisodes(const run::RunConfig& config, uint64_t run_seed, int actor_id, int episodes) {
-  torch::manual_seed(run_seed);  // as the learner initialises the weights the actor receives
+  policy::SeedWeightInitialisation(run_seed);  // as the learner initialises the weights the actor receives
   EpisodeRunner runner(run::EpisodeSections(config), actor_id, ExplorationSeed(run_seed, actor_id));
   std::vector<float> trace;
   for (int e = 0; e < episodes; ++e) {

@@ -13,6 +13,7 @@
 #include "trackgym/launcher/checkpoint_evaluator.h"
 #include "trackgym/launcher/policy_evaluation.h"
 #include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/sim/drone_env.h"
 

@@ -17,6 +17,7 @@
 #include "log_guard.h"
 #include "sample_messages.h"
 #include "text_file.h"
+#include "trackgym/learner/r2d2_learner.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/policy/weights_message.h"
 #include "trackgym/run/run_config.h"

@@ -18,6 +18,7 @@
 #include "small_disk.h"
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/learner/load_policy.h"
+#include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/sequence_targets.h"
 #include "trackgym/policy/network_weights.h"
 

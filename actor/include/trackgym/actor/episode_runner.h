@@ -13,17 +13,25 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "trackgym/actor/episode_config.h"
-#include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/actor/sequence_builder.h"
-#include "trackgym/policy/acting_policy.h"
+#include "trackgym/common/status.h"
+#include "trackgym/policy/weights_blob.h"
 #include "trackgym/sim/drone_env.h"
 
+// Held by pointer, so that this header (and ActorService's) needs no LibTorch.
+namespace trackgym::policy {
+class ActingPolicy;
+}
+
 namespace trackgym::actor {
+
+class FrameHistory;
 
 struct EpisodeHooks {
   // Before every action; returns the weights version the action is chosen with.
@@ -39,6 +47,7 @@ class EpisodeRunner {
   // Acts with learner::AlgorithmModel(config.model, config.learner). Throws
   // std::invalid_argument / ConfigError on a config the env or network refuses.
   EpisodeRunner(const EpisodeConfig& config, int actor_id, uint64_t policy_seed);
+  ~EpisodeRunner();
 
   // Plays one episode from env().Reset(seed) at the env's curriculum level.
   // Returns its last step, or nullopt when a hook ended it early (its
@@ -46,7 +55,9 @@ class EpisodeRunner {
   std::optional<sim::StepResult> Run(uint64_t episode_id, uint64_t seed, double epsilon, const EpisodeHooks& hooks);
 
   sim::DroneEnv& env() { return env_; }
-  policy::ActingPolicy& policy() { return policy_; }
+  // The weights it acts with from the next action on; kInvalidArgument (and
+  // the network unchanged) for another architecture.
+  Status LoadWeights(const policy::WeightsBlob& blob);
 
   int64_t env_steps() const { return env_steps_; }
   double act_seconds() const { return act_s_; }  // in the Q-network
@@ -55,9 +66,9 @@ class EpisodeRunner {
  private:
   policy::ModelConfig model_;
   sim::DroneEnv env_;
-  policy::ActingPolicy policy_;
+  std::unique_ptr<policy::ActingPolicy> policy_;
   ObservationEncoder encoder_;
-  FrameHistory history_;
+  std::unique_ptr<FrameHistory> history_;
   SequenceBuilder builder_;
   int64_t env_steps_ = 0;
   double act_s_ = 0, env_s_ = 0;

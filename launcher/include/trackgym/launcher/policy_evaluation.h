@@ -15,10 +15,15 @@
 
 #include "trackgym/common/status.h"
 #include "trackgym/run/run_config.h"
-#include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/learner_config.h"
+#include "trackgym/policy/model_config.h"
 #include "trackgym/sim/env_config.h"
 #include "trackgym/sim/episode_tally.h"
+
+// Taken by pointer, so that this header (and TrainCluster's) needs no LibTorch.
+namespace trackgym::policy {
+class ActingPolicy;
+}
 
 namespace trackgym::launcher {
 

@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -37,9 +38,10 @@
 #include "trackgym/learner/curriculum_tracker.h"
 #include "trackgym/learner/learner_link.h"
 #include "trackgym/learner/learner_service_config.h"
-#include "trackgym/learner/r2d2_learner.h"
 
 namespace trackgym::learner {
+
+class R2d2Learner;  // by pointer, so that this header needs no LibTorch
 
 struct LearnerServiceTiming {
   std::chrono::milliseconds batch_wait{100};        // between checks for results, reports, stop
@@ -52,11 +54,12 @@ class LearnerService {
 
   LearnerService(const LearnerServiceConfig& config, std::string run_dir, bool resume, LearnerLink* link,
                  LearnerServiceTiming timing = {});
+  ~LearnerService();
 
   // Returns the process exit code (0).
   int Run(const StopToken& stop);
 
-  const R2d2Learner& learner() const { return learner_; }
+  const R2d2Learner& learner() const { return *learner_; }  // include trackgym/learner/r2d2_learner.h
   int64_t episodes() const { return episodes_; }
   uint64_t bad_batches() const { return bad_batches_; }
 
@@ -75,7 +78,7 @@ class LearnerService {
   bool Finished() const;
   void InitialWeights();
   bool Resume();
-  uint64_t WeightsVersion() const { return static_cast<uint64_t>(learner_.updates()) + 1; }
+  uint64_t WeightsVersion() const;
   void PublishWeights();
   void PublishCurriculum();
   void RequestBatches(uint32_t credits);
@@ -94,7 +97,7 @@ class LearnerService {
   std::string checkpoint_dir_;
   LearnerLink* link_;
   LearnerServiceTiming timing_;
-  R2d2Learner learner_;
+  std::unique_ptr<R2d2Learner> learner_;
   CurriculumTracker curriculum_;
   BlobDtype weights_dtype_;
   std::optional<RecordFile> metrics_;

@@ -5,17 +5,30 @@
 // target network, no optimizer state read). For evaluation and deployment.
 // Thread-safe for distinct outputs; reads and checks every file the
 // checkpoint's MANIFEST lists (as R2d2Learner::LoadCheckpoint does).
+//
+// No LibTorch in this header: code that only hands the policy on (to an
+// evaluation) compiles without it; code that acts with it includes
+// trackgym/policy/acting_policy.h.
 
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include "trackgym/common/status.h"
-#include "trackgym/policy/acting_policy.h"
+#include "trackgym/policy/model_config.h"
+
+namespace trackgym::policy {
+class ActingPolicy;
+}
 
 namespace trackgym::learner {
 
 struct LoadedPolicy {
+  LoadedPolicy();
+  LoadedPolicy(LoadedPolicy&&) noexcept;
+  LoadedPolicy& operator=(LoadedPolicy&&) noexcept;
+  ~LoadedPolicy();
+
   std::unique_ptr<policy::ActingPolicy> policy;
   int64_t updates = 0;  // the checkpoint's update count
 };

@@ -1,8 +1,8 @@
 #pragma once
 // ActingPolicy: an actor's local copy of the Q-network and its exploring
 // choice of action (ε-greedy or εz-greedy, see exploration.h), one
-// observation at a time (batch 1). Call from one thread; set
-// torch::set_num_threads(1) in an actor process.
+// observation at a time (batch 1). Call from one thread; an actor process
+// sets policy::SetComputeThreads(1) (libtorch_settings.h).
 
 #include <cstdint>
 #include <vector>
