@@ -31,6 +31,13 @@ target_compile_definitions(common_tests PRIVATE TRACKGYM_SOURCE_DIR="${PROJECT_S
 trackgym_strict_warnings(common_tests)
 gtest_discover_tests(common_tests TEST_PREFIX "common." DISCOVERY_TIMEOUT 60)
 
+# Learner checkpoints made and read by a real learner, for the tests of what
+# reads them (one LibTorch translation unit instead of one in each test).
+add_library(trackgym_test_checkpoints STATIC support/learner_checkpoints.cc)
+target_include_directories(trackgym_test_checkpoints PUBLIC support)
+target_link_libraries(trackgym_test_checkpoints PUBLIC trackgym_learning)
+trackgym_strict_warnings(trackgym_test_checkpoints)
+
 # Multi-process transport tests: the test process and dds_peer processes.
 add_executable(dds_peer dds/dds_peer.cc)
 target_link_libraries(dds_peer PRIVATE trackgym_test_support CLI11::CLI11)
@@ -134,7 +141,7 @@ gtest_discover_tests(actor_tests TEST_PREFIX "actor." DISCOVERY_TIMEOUT 120 PROP
 add_executable(launcher_tests launcher/launcher_parts_test.cc launcher/checkpoint_evaluator_test.cc
   launcher/actor_slots_test.cc launcher/socket_buffer_check_test.cc launcher/train_run_test.cc
   launcher/eval_command_test.cc)
-target_link_libraries(launcher_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
+target_link_libraries(launcher_tests PRIVATE trackgym_test_support trackgym_test_checkpoints trackgym_launcher GTest::gtest_main)
 trackgym_strict_warnings(launcher_tests)
 gtest_discover_tests(launcher_tests TEST_PREFIX "launcher." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
@@ -154,7 +161,7 @@ gtest_discover_tests(cluster_tests TEST_PREFIX "cluster." DISCOVERY_TIMEOUT 60
 add_executable(experiment_tests launcher/experiment_test.cc)
 target_compile_definitions(experiment_tests PRIVATE
   TRACKGYM_PATH="$<TARGET_FILE:trackgym>" TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(experiment_tests PRIVATE trackgym_test_support trackgym_launcher GTest::gtest_main)
+target_link_libraries(experiment_tests PRIVATE trackgym_test_support trackgym_test_checkpoints trackgym_launcher GTest::gtest_main)
 add_dependencies(experiment_tests trackgym)
 trackgym_strict_warnings(experiment_tests)
 gtest_discover_tests(experiment_tests TEST_PREFIX "experiment." DISCOVERY_TIMEOUT 60

@@ -9,11 +9,11 @@
 #include <fstream>
 
 #include "child_process.h"
+#include "learner_checkpoints.h"
 #include "log_guard.h"
 #include "tiny_config.h"
 #include "trackgym/common/config_error.h"
 #include "trackgym/common/config_loader.h"
-#include "trackgym/learner/r2d2_learner.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -35,8 +35,8 @@ class EvalCommandTest : public testing::TrackGymTest {
     run_.training.evaluation.level = -1;
     fs::create_directories(dir_.path() + "/run");
     WriteFile(dir_.path() + "/run/config.yaml", ConfigToYaml(run_));
-    learner::R2d2Learner learner(run_.model, run_.learner);
-    ASSERT_TRUE(learner.SaveCheckpoint(dir_.path() + "/run/checkpoints/checkpoint-4").ok());
+    ASSERT_TRUE(
+        testing::SaveFreshCheckpoint(run_.model, run_.learner, dir_.path() + "/run/checkpoints/checkpoint-4").ok());
   }
   EvalOptions Options() const {
     EvalOptions o;

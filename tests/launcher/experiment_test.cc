@@ -13,6 +13,7 @@
 #include <set>
 
 #include "child_process.h"
+#include "learner_checkpoints.h"
 #include "log_guard.h"
 #include "shm_check.h"
 #include "test_domains.h"
@@ -21,8 +22,6 @@
 #include "trackgym/common/poll_until.h"
 #include "trackgym/run/run_config.h"
 #include "trackgym/launcher/shm_janitor.h"
-#include "trackgym/learner/r2d2_learner.h"
-#include "trackgym/policy/network_weights.h"
 
 namespace trackgym::testing {
 namespace {
@@ -40,10 +39,10 @@ void WriteFile(const std::string& path, const std::string& text) { std::ofstream
 // The online weights of the learner checkpoint at `path`.
 std::vector<uint8_t> OnlineWeights(const std::string& run_dir, const std::string& checkpoint) {
   const auto config = LoadConfig<run::RunConfig>(run_dir + "/config.yaml");
-  learner::R2d2Learner learner(config.model, config.learner);
-  const Status s = learner.LoadCheckpoint(checkpoint);
+  std::vector<uint8_t> bytes;
+  const Status s = testing::CheckpointOnlineWeights(config.model, config.learner, checkpoint, &bytes);
   EXPECT_TRUE(s.ok()) << s.ToString();
-  return policy::ExportWeights(learner.online()).bytes;
+  return bytes;
 }
 
 class ExperimentTest : public TrackGymTest {
@@ -161,10 +160,9 @@ TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
 TEST_F(ExperimentTest, InitFromANetworkThatDoesNotFitIsRefusedNamingBothShapes) {
   // A checkpoint of the tiny network, written the way a learner writes them.
   const auto tiny = LoadConfig<run::RunConfig>(dir_.path() + "/basic.yaml");
-  learner::R2d2Learner source(tiny.model, tiny.learner);
   const std::string checkpoint = dir_.path() + "/source/checkpoint-0";
   fs::create_directories(dir_.path() + "/source");
-  ASSERT_TRUE(source.SaveCheckpoint(checkpoint).ok());
+  ASSERT_TRUE(testing::SaveFreshCheckpoint(tiny.model, tiny.learner, checkpoint).ok());
 
   auto train = Launch("train --config " + dir_.path() + "/basic.yaml --set model.fc_size=64 --init-from " + checkpoint +
                           " --run-dir " + dir_.path() + "/run --duration 30s",

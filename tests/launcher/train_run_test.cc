@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "child_process.h"
+#include "learner_checkpoints.h"
 #include "log_guard.h"
 #include "test_domains.h"
 #include "text_file.h"
@@ -20,7 +21,6 @@
 #include "trackgym/launcher/duration.h"
 #include "trackgym/launcher/train_cluster.h"
 #include "trackgym/launcher/train_run.h"
-#include "trackgym/learner/r2d2_learner.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -192,10 +192,7 @@ TEST_F(TrainRunTest, ResumingADirectoryThatHoldsNoRunIsRefused) {
 TEST_F(TrainRunTest, InitFromTakesTheNewestCheckpointAndRefusesANetworkThatDoesNotFit) {
   const run::RunConfig tiny = testing::TinyConfig();
   const std::string source = dir_.path() + "/source/checkpoints/checkpoint-3";
-  {
-    learner::R2d2Learner same(tiny.model, tiny.learner);
-    ASSERT_TRUE(same.SaveCheckpoint(source).ok());
-  }
+  ASSERT_TRUE(testing::SaveFreshCheckpoint(tiny.model, tiny.learner, source).ok());
   TrainOptions options = NewRun("transfer");
   options.init_from = dir_.path() + "/source";
   EXPECT_EQ(PrepareTrainRun(options).config.training.init_from, fs::absolute(source).string());
@@ -203,10 +200,7 @@ TEST_F(TrainRunTest, InitFromTakesTheNewestCheckpointAndRefusesANetworkThatDoesN
   policy::ModelConfig wider = tiny.model;
   wider.lstm_size = 32;
   const std::string other = dir_.path() + "/other/checkpoint-1";
-  {
-    learner::R2d2Learner learner(wider, tiny.learner);
-    ASSERT_TRUE(learner.SaveCheckpoint(other).ok());
-  }
+  ASSERT_TRUE(testing::SaveFreshCheckpoint(wider, tiny.learner, other).ok());
   TrainOptions refused = NewRun("refused");
   refused.init_from = other;
   try {
