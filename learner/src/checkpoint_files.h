@@ -44,9 +44,10 @@ struct CheckpointState {
 };
 
 // The verified state of the checkpoint in `dir`, for a network of shape
-// `model` whose policy::ArchitectureSignature is `architecture`: kDataLoss when a file the MANIFEST lists is missing,
-// truncated or corrupt, or the MANIFEST itself is; kInvalidArgument, naming
-// both shapes, when it holds another network. Reads every listed file.
+// `model` whose policy::ArchitectureSignature is `architecture`: kDataLoss
+// when a file the MANIFEST lists is missing, truncated or corrupt, or the
+// MANIFEST itself is; kInvalidArgument, naming both shapes, when it holds
+// another network. Reads every listed file.
 Status ReadCheckpointState(const std::filesystem::path& dir, const std::string& architecture,
                            const policy::ModelConfig& model, CheckpointState* state);
 
