@@ -30,6 +30,7 @@ SequenceBuilderConfig BuilderConfig(const EpisodeConfig& config, const policy::M
   b.history_frames = model.frame_stack - 1;
   b.burn_in = learner::BurnInSteps(model, config.learner);
   b.gamma = config.learner.gamma;
+  b.reward_scale = config.learner.reward_scale;
   b.priority_eta = config.learner.priority_eta;
   b.use_rgb = model.use_rgb;
   return b;

@@ -71,7 +71,7 @@ double SequenceBuilder::Priority(int start, int length) const {
   double max_abs = 0, sum_abs = 0;
   for (int t = first; t < start + length; ++t) {
     const double discount = ends_[t] == static_cast<uint8_t>(StepEnd::kTerminated) ? 0.0 : 1.0;
-    const double td = rewards_[t] + config_.gamma * discount * max_q_[t + 1] - taken_q_[t];
+    const double td = config_.reward_scale * rewards_[t] + config_.gamma * discount * max_q_[t + 1] - taken_q_[t];
     max_abs = std::max(max_abs, std::abs(td));
     sum_abs += std::abs(td);
   }

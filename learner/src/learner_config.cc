@@ -21,6 +21,7 @@ void LearningConfig::Validate() const {
   ConfigCheck(gamma > 0 && gamma <= 1, "gamma", Str(gamma), "must be in (0, 1]");
   ConfigCheck(n_step >= 1 && n_step <= 100, "n_step", std::to_string(n_step), "must be in [1, 100]");
   ConfigCheck(burn_in >= 0, "burn_in", std::to_string(burn_in), "must be >= 0");
+  ConfigCheck(reward_scale > 0, "reward_scale", Str(reward_scale), "must be > 0");
   ConfigCheck(rescaling_epsilon >= 0, "rescaling_epsilon", Str(rescaling_epsilon), "must be >= 0");
   ConfigCheck(huber_delta > 0, "huber_delta", Str(huber_delta), "must be > 0");
   ConfigCheck(learning_rate > 0 && learning_rate < 1, "learning_rate", Str(learning_rate), "must be in (0, 1)");

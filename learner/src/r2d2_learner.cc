@@ -100,7 +100,8 @@ R2d2Learner::Forward R2d2Learner::Compute(const TrainingBatch& batch) {
     torch::NoGradGuard no_grad;
     torch::Tensor values = BootstrapValues(q_online.detach(), q_target, learning_.double_q);
     if (learning_.value_rescaling) values = InverseValueRescale(values, learning_.rescaling_epsilon);
-    targets = NStepTargets(batch.rewards, batch.discounts, batch.ends, values, learning_.gamma, learning_.n_step);
+    targets = NStepTargets(batch.rewards * learning_.reward_scale, batch.discounts, batch.ends, values,
+                           learning_.gamma, learning_.n_step);
     if (learning_.value_rescaling) targets = ValueRescale(targets, learning_.rescaling_epsilon);
   }
   Forward f;

@@ -159,6 +159,20 @@ TEST(SequenceBuilderTest, TerminalStepDoesNotBootstrap) {
   EXPECT_NEAR(seqs[0].initial_priority(), 8.0, 1e-6);  // |10 − 2|, no γ·max Q(o_1)
 }
 
+TEST(SequenceBuilderTest, PrioritiesMeasureTheRewardInTheLearnersUnits) {
+  SequenceBuilderConfig c = Config();
+  c.burn_in = 0;
+  c.priority_eta = 1.0;
+  c.reward_scale = 0.01;  // the learner's Q-values are in hundredths of the reward
+  SequenceBuilder b(c);
+  b.Begin(1, Obs(0), State(0));
+  ASSERT_TRUE(b.Act({0, 0, 0, 0, 0.25f, 0}, 4, 1).empty());
+  const auto seqs = b.Step(100.0f, StepEnd::kTerminated, Obs(1), State(1));
+  ASSERT_EQ(seqs.size(), 1u);
+  EXPECT_NEAR(seqs[0].initial_priority(), 0.75, 1e-6);  // |0.01 · 100 − 0.25|
+  EXPECT_EQ(seqs[0].rewards()[0], 100.0f) << "the sequence keeps the environment's reward";
+}
+
 // Misuse is a bug in the caller, caught in the release build too (the
 // default build defines NDEBUG, which used to compile these checks out).
 TEST(SequenceBuilderDeathTest, ActingTwiceWithoutAStepOrAnActionOutsideTheQValuesAborts) {

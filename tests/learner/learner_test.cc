@@ -116,6 +116,52 @@ TEST(R2d2LearnerTest, WithoutAnLstmThereIsNothingToBurnInAndEveryStepIsLearned) 
   EXPECT_GT(td.slice(1, 0, 2).abs().min().item<float>(), 0) << td;
 }
 
+TEST(R2d2LearnerTest, RewardScaleMultipliesTheRewardsInTheTargets) {
+  torch::manual_seed(1);
+  LearningConfig learning = TinyLearning();
+  learning.burn_in = 0;
+  R2d2Learner learner(TinyModel(), learning);
+  TrainingBatch batch = RandomBatch(TinyModel(), 3, 4, 2);
+  batch.discounts.zero_();  // one-step targets: y = s·r
+  batch.ends.fill_(1);
+  const torch::Tensor unscaled = learner.TdErrors(batch);
+  learning.reward_scale = 0.01;
+  torch::manual_seed(1);
+  R2d2Learner scaled(TinyModel(), learning);  // the same initial weights
+  const torch::Tensor q_taken = batch.rewards - unscaled;
+  EXPECT_TRUE(torch::allclose(scaled.TdErrors(batch), 0.01 * batch.rewards - q_taken, 1e-5, 1e-6));
+}
+
+// The basic task pays +100 for an interception at the last step of a
+// sequence (burn-in before it). Learned in hundredths (a value of 1), the
+// network fits it within 600 updates; the same reward in R2D2's rescaled
+// units (h(100) = 9.05) is still mostly unlearned after 1,200: what
+// learner.reward_scale is for.
+TEST(R2d2LearnerTest, ATerminalRewardLearnedInHundredthsIsFitAndInRescaledUnitsIsNot) {
+  auto terminal_error = [](bool value_rescaling, double reward_scale, int updates) {
+    torch::manual_seed(1);
+    LearningConfig learning = TinyLearning();
+    learning.learning_rate = 2.5e-4;
+    learning.n_step = 3;
+    learning.target_update_period = 20;
+    learning.value_rescaling = value_rescaling;
+    learning.reward_scale = reward_scale;
+    R2d2Learner learner(TinyModel(), learning);
+    TrainingBatch batch = RandomBatch(TinyModel(), 8, 6, 2);
+    batch.rewards.zero_();
+    batch.rewards.select(1, 5).fill_(100);
+    batch.discounts.select(1, 5).zero_();
+    batch.ends.select(1, 5).fill_(1);
+    for (int i = 0; i < updates; ++i) learner.Update(batch);
+    // Relative to the target the terminal step has: 1, or h(100).
+    const double target = value_rescaling ? ValueRescale(torch::tensor(100.0), learning.rescaling_epsilon).item<double>()
+                                          : 100 * reward_scale;
+    return learner.TdErrors(batch).select(1, 5).abs().max().item<double>() / target;
+  };
+  EXPECT_LT(terminal_error(false, 0.01, 600), 0.1);
+  EXPECT_GT(terminal_error(true, 1.0, 1200), 0.5);
+}
+
 TEST(R2d2LearnerTest, LearningRateFallsLinearlyToItsFinalValueThenStays) {
   LearningConfig learning = TinyLearning();
   learning.learning_rate = 1e-3;

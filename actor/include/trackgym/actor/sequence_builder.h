@@ -9,7 +9,7 @@
 // state at its first observation, the K − 1 frames before it (copies of the
 // first frame at the episode start), and an initial priority from the
 // actor's own one-step TD errors over its learned steps (after burn-in):
-//   δ_t = r_t + γ·d_t·max_a Q(o_{t+1}, a) − Q(o_t, a_t),
+//   δ_t = s·r_t + γ·d_t·max_a Q(o_{t+1}, a) − Q(o_t, a_t)  (s: the learner's reward_scale),
 //   priority = η·max|δ| + (1 − η)·mean|δ|.
 //
 // Per episode: Begin(); then per step Act() (Q-values and action for the
@@ -32,6 +32,7 @@ struct SequenceBuilderConfig {
   int history_frames = 3;    // frame_stack − 1
   int burn_in = 2;
   double gamma = 0.99;
+  double reward_scale = 1.0;
   double priority_eta = 0.9;
   bool use_rgb = true;
 };

@@ -20,6 +20,13 @@ struct LearningConfig {
   int n_step = 3;                   // n-step targets, cut at episode ends
   int burn_in = 4;                  // steps that only advance the LSTM state
   bool value_rescaling = false;     // R2D2's h(x) = sign(x)(sqrt(|x|+1)−1) + εx
+  // Rewards are multiplied by this before they enter the targets, so the
+  // network learns values in these units (the optimal policy is the same).
+  // Adam moves each weight by about the learning rate per update, so a value
+  // of 9 (h(100), the interception in rescaled units) takes many times the
+  // updates a value of 1 does (learner_test "ATerminalRewardLearnedIn...").
+  // Reported returns and evaluations stay in the environment's units.
+  double reward_scale = 1.0;
   double rescaling_epsilon = 1e-3;
   double huber_delta = 1.0;
   double learning_rate = 1e-4;
@@ -55,6 +62,7 @@ struct LearningConfig {
     a->Visit("n_step", &n_step);
     a->Visit("burn_in", &burn_in);
     a->Visit("value_rescaling", &value_rescaling);
+    a->Visit("reward_scale", &reward_scale);
     a->Visit("rescaling_epsilon", &rescaling_epsilon);
     a->Visit("huber_delta", &huber_delta);
     a->Visit("learning_rate", &learning_rate);
