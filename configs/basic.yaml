@@ -37,7 +37,16 @@ model:
   fc_size: 128
   lstm_size: 128
 learner:
-  value_rescaling: true
+  # Values are learned in hundredths of the reward (an interception is worth
+  # 1), not in R2D2's rescaled units (9.05): Adam moves each weight by about
+  # the learning rate per update, so large values take many more updates,
+  # and after an hour the rescaled values were still a half to a quarter of
+  # the returns, too far from converged for a steady greedy policy. On seed 1
+  # the final checkpoint went from 39% to 66% (docs/results.md, session 24).
+  # Adam's ε follows the gradients, which shrink with the values.
+  value_rescaling: false
+  reward_scale: 0.01
+  adam_epsilon: 1.0e-5
   learning_rate: 2.5e-4
   # Falls to a fifth over the first 20,000 updates (~an hour here): late
   # updates then move the greedy policy less (docs/results.md, session 10).
