@@ -19,7 +19,7 @@ add_library(trackgym_actor STATIC
 target_include_directories(trackgym_actor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_actor PUBLIC trackgym_sim trackgym_transport trackgym_actor_config trackgym_learner_config trackgym_policy
-  trackgym_policy_message)
+  trackgym_policy_message trackgym_value_rescaling)
 trackgym_strict_warnings(trackgym_actor)
 
 # The actor process's service, over an ActorLink (DDS or a test's).

@@ -17,6 +17,13 @@ target_include_directories(trackgym_policy_loader PUBLIC $<BUILD_INTERFACE:${CMA
 target_link_libraries(trackgym_policy_loader PUBLIC trackgym_policy PRIVATE trackgym_learner_config)
 trackgym_strict_warnings(trackgym_policy_loader)
 
+# Value rescaling, shared by the learner's targets and the actors' priorities.
+add_library(trackgym_value_rescaling STATIC src/value_rescaling.cc)
+target_include_directories(trackgym_value_rescaling PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                           $<INSTALL_INTERFACE:include>)
+target_link_libraries(trackgym_value_rescaling PUBLIC ${TORCH_LIBRARIES})
+trackgym_strict_warnings(trackgym_value_rescaling)
+
 add_library(trackgym_learning STATIC
   src/batch_builder.cc
   src/curriculum_tracker.cc
@@ -26,7 +33,8 @@ add_library(trackgym_learning STATIC
 target_include_directories(trackgym_learning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                     $<INSTALL_INTERFACE:include>)
 # The batch builder reads the replay's sample batches (msg::SampleBatch) directly.
-target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_policy_loader trackgym_transport)
+target_link_libraries(trackgym_learning PUBLIC trackgym_learner_config trackgym_policy_loader trackgym_transport
+  trackgym_value_rescaling)
 trackgym_strict_warnings(trackgym_learning)
 
 # The learner process's service, over a LearnerLink (DDS or a test's).
@@ -44,8 +52,9 @@ install(TARGETS trackgym-learner RUNTIME DESTINATION bin)
 # TrackGym::learner_service with COMPONENTS services.
 set_target_properties(trackgym_learner_config PROPERTIES EXPORT_NAME learner_config)
 set_target_properties(trackgym_policy_loader PROPERTIES EXPORT_NAME policy_loader)
+set_target_properties(trackgym_value_rescaling PROPERTIES EXPORT_NAME value_rescaling)
 set_target_properties(trackgym_learning PROPERTIES EXPORT_NAME learning)
 set_target_properties(trackgym_learner_service PROPERTIES EXPORT_NAME learner_service)
 install(TARGETS trackgym_learner_config trackgym_policy_loader EXPORT TrackGymTargets ARCHIVE DESTINATION lib)
-install(TARGETS trackgym_learning trackgym_learner_service EXPORT TrackGymServicesTargets ARCHIVE DESTINATION lib)
+install(TARGETS trackgym_value_rescaling trackgym_learning trackgym_learner_service EXPORT TrackGymServicesTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)

@@ -31,6 +31,8 @@ SequenceBuilderConfig BuilderConfig(const EpisodeConfig& config, const policy::M
   b.burn_in = learner::BurnInSteps(model, config.learner);
   b.gamma = config.learner.gamma;
   b.reward_scale = config.learner.reward_scale;
+  b.value_rescaling = config.learner.value_rescaling;
+  b.rescaling_epsilon = config.learner.rescaling_epsilon;
   b.priority_eta = config.learner.priority_eta;
   b.use_rgb = model.use_rgb;
   return b;

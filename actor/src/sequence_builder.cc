@@ -1,9 +1,9 @@
 #include "trackgym/actor/sequence_builder.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "trackgym/common/check.h"
+#include "trackgym/learner/value_rescaling.h"
 
 namespace trackgym::actor {
 
@@ -68,15 +68,18 @@ std::vector<msg::Sequence> SequenceBuilder::Step(float reward, StepEnd end, Enco
 double SequenceBuilder::Priority(int start, int length) const {
   // As the learner: a sequence that starts its episode learns every step.
   const int first = start > 0 && length > config_.burn_in ? start + config_.burn_in : start;
-  double max_abs = 0, sum_abs = 0;
-  for (int t = first; t < start + length; ++t) {
-    const double discount = ends_[t] == static_cast<uint8_t>(StepEnd::kTerminated) ? 0.0 : 1.0;
-    const double td = config_.reward_scale * rewards_[t] + config_.gamma * discount * max_q_[t + 1] - taken_q_[t];
-    max_abs = std::max(max_abs, std::abs(td));
-    sum_abs += std::abs(td);
-  }
-  const double mean_abs = sum_abs / (start + length - first);
-  return config_.priority_eta * max_abs + (1 - config_.priority_eta) * mean_abs;
+  const int64_t n = start + length - first;
+  auto steps_from = [n](const auto& values, int from) {
+    std::vector<double> out(values.begin() + from, values.begin() + from + n);
+    return torch::tensor(out, torch::kDouble);
+  };
+  const torch::Tensor terminated = steps_from(ends_, first) == static_cast<double>(StepEnd::kTerminated);
+  torch::Tensor next_value = steps_from(max_q_, first + 1).masked_fill(terminated, 0.0);
+  if (config_.value_rescaling) next_value = learner::InverseValueRescale(next_value, config_.rescaling_epsilon);
+  torch::Tensor target = config_.reward_scale * steps_from(rewards_, first) + config_.gamma * next_value;
+  if (config_.value_rescaling) target = learner::ValueRescale(target, config_.rescaling_epsilon);
+  const torch::Tensor td = (target - steps_from(taken_q_, first)).abs();
+  return config_.priority_eta * td.max().item<double>() + (1 - config_.priority_eta) * td.mean().item<double>();
 }
 
 msg::Sequence SequenceBuilder::Make(int start, int length) {

@@ -4,16 +4,6 @@
 
 namespace trackgym::learner {
 
-torch::Tensor ValueRescale(const torch::Tensor& x, double epsilon) {
-  return torch::sign(x) * (torch::sqrt(torch::abs(x) + 1) - 1) + epsilon * x;
-}
-
-torch::Tensor InverseValueRescale(const torch::Tensor& x, double epsilon) {
-  if (epsilon == 0) return torch::sign(x) * (torch::square(torch::abs(x) + 1) - 1);
-  const torch::Tensor root = torch::sqrt(1 + 4 * epsilon * (torch::abs(x) + 1 + epsilon));
-  return torch::sign(x) * (torch::square((root - 1) / (2 * epsilon)) - 1);
-}
-
 torch::Tensor BootstrapValues(const torch::Tensor& q_online, const torch::Tensor& q_target, bool double_q) {
   if (!double_q) return std::get<0>(q_target.max(-1));
   const torch::Tensor best = q_online.argmax(-1, /*keepdim=*/true);

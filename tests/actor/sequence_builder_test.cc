@@ -173,6 +173,27 @@ TEST(SequenceBuilderTest, PrioritiesMeasureTheRewardInTheLearnersUnits) {
   EXPECT_EQ(seqs[0].rewards()[0], 100.0f) << "the sequence keeps the environment's reward";
 }
 
+// With value rescaling the actor's Q-values are h(return), h(x) = sign(x)(√(|x|+1) − 1)
+// here (ε = 0): the TD error is taken as the learner takes it, between h-values,
+// not between a raw reward and an h-value.
+TEST(SequenceBuilderTest, PrioritiesWithValueRescalingCompareRescaledTargets) {
+  SequenceBuilderConfig c = Config();
+  c.burn_in = 0;
+  c.priority_eta = 1.0;
+  c.gamma = 1.0;
+  c.value_rescaling = true;
+  c.rescaling_epsilon = 0.0;
+  SequenceBuilder b(c);
+  b.Begin(1, Obs(0), State(0));
+  ASSERT_TRUE(b.Act({0, 0.5f, 0, 0, 0, 0}, 1, 1).empty());
+  ASSERT_TRUE(b.Step(5.0f, StepEnd::kNone, Obs(1), State(1)).empty());
+  ASSERT_TRUE(b.Act({0, 1.0f, 0, 0, 0, 0}, 1, 1).empty());  // h(3) = 1
+  const auto seqs = b.Step(3.0f, StepEnd::kTerminated, Obs(2), State(2));
+  ASSERT_EQ(seqs.size(), 1u);
+  // Step 0: h(5 + h⁻¹(1)) − 0.5 = h(8) − 0.5 = 1.5 (not 5 + 1 − 0.5); step 1: h(3) − 1 = 0.
+  EXPECT_NEAR(seqs[0].initial_priority(), 1.5, 1e-6);
+}
+
 // Misuse is a bug in the caller, caught in the release build too (the
 // default build defines NDEBUG, which used to compile these checks out).
 TEST(SequenceBuilderDeathTest, ActingTwiceWithoutAStepOrAnActionOutsideTheQValuesAborts) {

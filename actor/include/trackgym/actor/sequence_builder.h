@@ -8,8 +8,10 @@
 // is shorter) unless the last regular one already did. Each carries the LSTM
 // state at its first observation, the K − 1 frames before it (copies of the
 // first frame at the episode start), and an initial priority from the
-// actor's own one-step TD errors over its learned steps (after burn-in):
+// actor's own one-step TD errors over its learned steps (after burn-in), in
+// the learner's units:
 //   δ_t = s·r_t + γ·d_t·max_a Q(o_{t+1}, a) − Q(o_t, a_t)  (s: the learner's reward_scale),
+//   with value rescaling  δ_t = h(s·r_t + γ·d_t·h⁻¹(max_a Q(o_{t+1}, a))) − Q(o_t, a_t),
 //   priority = η·max|δ| + (1 − η)·mean|δ|.
 //
 // Per episode: Begin(); then per step Act() (Q-values and action for the
@@ -33,6 +35,8 @@ struct SequenceBuilderConfig {
   int burn_in = 2;
   double gamma = 0.99;
   double reward_scale = 1.0;
+  bool value_rescaling = false;  // the Q-values are h(return), as the learner's
+  double rescaling_epsilon = 1e-3;
   double priority_eta = 0.9;
   bool use_rgb = true;
 };

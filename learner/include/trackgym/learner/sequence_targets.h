@@ -4,11 +4,9 @@
 
 #include <torch/torch.h>
 
-namespace trackgym::learner {
+#include "trackgym/learner/value_rescaling.h"
 
-// Value rescaling h(x) = sign(x)(sqrt(|x| + 1) − 1) + εx and its inverse.
-torch::Tensor ValueRescale(const torch::Tensor& x, double epsilon);
-torch::Tensor InverseValueRescale(const torch::Tensor& x, double epsilon);
+namespace trackgym::learner {
 
 // Bootstrap values V(s_j) for j = 0..T from Q-values [B, T+1, A]:
 // double Q: Q_target(s_j, argmax_a Q_online(s_j, a)); plain DQN: max_a Q_target(s_j, a).
