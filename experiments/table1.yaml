@@ -9,8 +9,8 @@
 #
 # What every row shares (configs/basic.yaml): R2D2 sequence learning — 12-step
 # sequences overlapping by half, the stored LSTM state and a 4-step burn-in
-# (none for DQN_CNN, which has no LSTM), 3-step targets, value rescaling,
-# prioritized replay (eq. 8–9), Ape-X actors with εz-greedy exploration, the
+# (none for DQN_CNN, which has no LSTM), 3-step targets, values learned in
+# hundredths of the reward without value rescaling, prioritized replay (eq. 8–9), Ape-X actors with εz-greedy exploration, the
 # same network sizes, learning rate schedule and replay. What differs is
 # only what the paper varies: the algorithm (double Q, dueling head, or the
 # depth-only CNN without LSTM) and the reward (cascade or not).
