@@ -33,6 +33,7 @@ trackgym_strict_warnings(trackgym_core)
 add_library(trackgym_transport STATIC
   transport/src/cdr_layout.cc
   transport/src/dds_participant.cc
+  transport/src/dds_profiles.cc
   transport/src/experience_acknowledger.cc
   transport/src/experience_publisher.cc
   transport/src/fast_dds_log.cc

@@ -4,6 +4,11 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # The discovery server of trackgym train --listen (Debian's fastdds-tools).
 find_program(FAST_DISCOVERY_SERVER_PATH fast-discovery-server REQUIRED)
 
+# What Fast DDS leaves in /dev/shm (no DDS, for the tests of any process too).
+add_library(trackgym_shm_janitor STATIC src/shm_janitor.cc)
+target_include_directories(trackgym_shm_janitor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+trackgym_strict_warnings(trackgym_shm_janitor)
+
 add_library(trackgym_launcher STATIC
   src/actor_slots.cc
   src/checkpoint_evaluator.cc
@@ -21,12 +26,11 @@ add_library(trackgym_launcher STATIC
   src/lobby_server.cc
   src/policy_evaluation.cc
   src/process_supervisor.cc
-  src/shm_janitor.cc
   src/socket_buffer_check.cc
   src/train_cluster.cc
   src/train_run.cc)
 target_include_directories(trackgym_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(trackgym_launcher PUBLIC trackgym_transport trackgym_actor trackgym_learning trackgym_sim_video trackgym_run trackgym_replay ${OpenCV_LIBS})
+target_link_libraries(trackgym_launcher PUBLIC trackgym_shm_janitor trackgym_transport trackgym_actor trackgym_learning trackgym_sim_video trackgym_run trackgym_replay ${OpenCV_LIBS})
 trackgym_strict_warnings(trackgym_launcher)
 
 add_executable(trackgym tools/trackgym_main.cc)

@@ -47,8 +47,9 @@ find_program(FAST_DISCOVERY_SERVER fast-discovery-server REQUIRED)
 add_executable(transport_tests dds/transport_test.cc)
 target_include_directories(transport_tests PRIVATE dds)
 target_compile_definitions(transport_tests PRIVATE
-  DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER}")
-target_link_libraries(transport_tests PRIVATE trackgym_test_support GTest::gtest_main)
+  DDS_PEER_PATH="$<TARGET_FILE:dds_peer>" DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER}"
+  DDS_PROFILES_PATH="${PROJECT_SOURCE_DIR}/deploy/dds/trackgym_profiles.xml")
+target_link_libraries(transport_tests PRIVATE trackgym_test_support trackgym_shm_janitor GTest::gtest_main)
 add_dependencies(transport_tests dds_peer)
 trackgym_strict_warnings(transport_tests)
 gtest_discover_tests(transport_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 60
@@ -174,8 +175,8 @@ target_compile_definitions(netns_tests PRIVATE
   TRACKGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IP_PATH="${IP_PROGRAM}"
   DISCOVERY_SERVER_PATH="${FAST_DISCOVERY_SERVER}" REPLAY_SERVER_PATH="$<TARGET_FILE:trackgym-replay>"
   LEARNER_PATH="$<TARGET_FILE:trackgym-learner>" ACTOR_PATH="$<TARGET_FILE:trackgym-actor>"
-  TRACKGYM_PATH="$<TARGET_FILE:trackgym>")
-target_link_libraries(netns_tests PRIVATE trackgym_test_support GTest::gtest_main)
+  TRACKGYM_PATH="$<TARGET_FILE:trackgym>" DDS_PROFILES_PATH="${PROJECT_SOURCE_DIR}/deploy/dds/trackgym_profiles.xml")
+target_link_libraries(netns_tests PRIVATE trackgym_test_support trackgym_shm_janitor GTest::gtest_main)
 add_dependencies(netns_tests trackgym-replay trackgym-learner trackgym-actor trackgym)
 trackgym_strict_warnings(netns_tests)
 gtest_discover_tests(netns_tests TEST_PREFIX "netns." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -20,6 +20,31 @@
       </rtps>
     </participant>
 
+    <!-- The discovery server that `trackgym train` runs for other hosts
+         (fast-discovery-server, given discovery_server@THIS_FILE), which
+         reads only XML: UDP alone. It carries discovery traffic only, and with the
+         built-in shared-memory transport it leaves its port files
+         (/dev/shm/fastrtps_port7411*) behind when it exits. -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>discovery_server_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="discovery_server">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SERVER</discoveryProtocol>
+          </discovery_config>
+        </builtin>
+        <userTransports>
+          <transport_id>discovery_server_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
     <!-- Writers are KEEP_LAST: a reader that stops acknowledging (a foreign
          one that never takes, a stuck process) can never block one; the
          oldest sample of a full history is replaced instead. What must not

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "trackgym/common/config_loader.h"
+#include "trackgym/common/dds_profiles.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/message_validation.h"
 #include "trackgym/common/process_status.h"
@@ -67,6 +68,11 @@ TrainCluster::TrainCluster(TrainRun run, const TrainOptions& options, ClusterToo
   }
   launcher_transport_ = transport;
   participant_ = std::make_shared<DdsParticipant>(transport, "trackgym-train", SecurityRole::kLauncher);
+  if (options_.listen_port && !DefinesParticipantProfile(participant_->profiles_file(), kDiscoveryServerProfile)) {
+    throw std::runtime_error(participant_->profiles_file() + " has no participant profile '" +
+                             kDiscoveryServerProfile + "', which the discovery server of --listen runs with " +
+                             "(the installed trackgym_profiles.xml has it)");
+  }
   status_ = std::make_unique<TopicReader<msg::ProcessStatus>>(
       participant_, topics::kStatus, [](const msg::ProcessStatus& s) { return ValidateProcessStatus(s); }, 256);
   if (run_.config.training.evaluation.episodes > 0) evaluator_ = std::make_unique<CheckpointEvaluator>(run_.config, run_.dir);
@@ -83,9 +89,12 @@ int TrainCluster::run() {
   // A server that dies is restarted from its own newest checkpoint; one
   // that finishes (the learner at max_episodes) is not.
   if (options_.listen_port) {
+    // UDP only (the profile says why): otherwise it leaves shared-memory
+    // port files of domain 0 behind, which no janitor of this run's domain takes.
     supervisor_.Start({"discovery",
                        {tools_.discovery_server, "-i", "0", "-l", "0.0.0.0", "-p",
-                        std::to_string(*options_.listen_port)},
+                        std::to_string(*options_.listen_port), "-x",
+                        std::string(kDiscoveryServerProfile) + "@" + participant_->profiles_file()},
                        run_.dir + "/logs/discovery.log", RestartPolicy::kAlways, {}});
     lobby_ = std::make_unique<LobbyServer>(launcher_transport_, ConfigToYaml(run_.config), actors_,
                                            options_.remote_actors);

@@ -19,6 +19,7 @@
 
 #include "child_process.h"
 #include "log_guard.h"
+#include "shm_check.h"
 #include "test_domains.h"
 #include "text_file.h"
 #include "trackgym/common/poll_until.h"
@@ -91,7 +92,7 @@ TEST_F(NetnsTest, SequencesAndWeightsCrossBetweenNamespacesThroughADiscoveryServ
     return argv;
   };
   ChildProcess server(net.In(net.server(), {DISCOVERY_SERVER_PATH, "-i", "0", "-l", NamespacePair::kServerAddress,
-                                            "-p", "21812"}));
+                                            "-p", "21812", "-x", std::string("discovery_server@") + DDS_PROFILES_PATH}));
   ChildProcess replay(Logged(net.In(net.server(), with({REPLAY_SERVER_PATH})), tmp.path() + "/replay.log"));
   ChildProcess learner(
       Logged(net.In(net.server(), with({LEARNER_PATH, "--run-dir", tmp.path() + "/run"})), tmp.path() + "/learner.log"));
@@ -147,6 +148,7 @@ TEST_F(NetnsTest, ActorHostsJoinAServedRunWithItsConfigSurviveAKilledActorAndSto
   NamespacePair net;
   if (!net.ok()) GTEST_SKIP() << "cannot create network namespaces and a veth pair here (needs root or CAP_NET_ADMIN)";
   TempDir tmp;
+  const auto shm_before = launcher::FastDdsShmFiles();  // namespaces share /dev/shm
   const std::string run = tmp.path() + "/run", join = tmp.path() + "/join";
   const std::string domain = std::to_string(domains::kNetnsJoin);
   ChildProcess server(Logged(
@@ -211,6 +213,8 @@ TEST_F(NetnsTest, ActorHostsJoinAServedRunWithItsConfigSurviveAKilledActorAndSto
   const std::string actor_log = ReadTextFile(join + "/logs/actor-1.log");
   ASSERT_TRUE(std::regex_search(actor_log, m, std::regex(R"(weights version (\d+) \((\d+) applied\))"))) << logs();
   EXPECT_GT(std::stoul(m[1]), 1u) << logs();  // version 1 is the learner's initial broadcast
+  // The discovery server's participant is on domain 0, which no janitor of the run's domain cleans.
+  EXPECT_EQ(LeftBehindPortFiles(shm_before, 0), std::vector<std::string>{});
 }
 
 }  // namespace

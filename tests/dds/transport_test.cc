@@ -12,6 +12,7 @@
 #include "child_process.h"
 #include "log_guard.h"
 #include "message_kinds.h"
+#include "shm_check.h"
 #include "test_domains.h"
 #include "trackgym/common/experience_acknowledger.h"
 #include "trackgym/common/topic_reader.h"
@@ -259,9 +260,12 @@ TEST_F(TransportTest, CleanShutdownLeavesNoSharedMemorySegments) {
 
 // --- discovery through a Fast DDS discovery server ---
 
-TEST_F(TransportTest, DiscoveryServerConnectsProcesses) {
+TEST_F(TransportTest, DiscoveryServerConnectsProcessesAndLeavesNoSharedMemory) {
   const std::string port = "21811";
-  ChildProcess server({DISCOVERY_SERVER_PATH, "-i", "0", "-l", "127.0.0.1", "-p", port});
+  const auto shm_before = launcher::FastDdsShmFiles();
+  // As `trackgym train --listen` runs it; the server's participant is on domain 0.
+  ChildProcess server({DISCOVERY_SERVER_PATH, "-i", "0", "-l", "127.0.0.1", "-p", port, "-x",
+                       std::string("discovery_server@") + DDS_PROFILES_PATH});
   std::this_thread::sleep_for(500ms);  // the server binds its port
   const std::string address = "127.0.0.1:" + port;
   auto participant = Participant(domains::kDiscoveryServer, address);
@@ -278,6 +282,7 @@ TEST_F(TransportTest, DiscoveryServerConnectsProcesses) {
   EXPECT_EQ(peer.Wait(30s), 0);
   server.Signal(SIGINT);
   EXPECT_EQ(server.Wait(10s), 0);
+  EXPECT_EQ(LeftBehindPortFiles(shm_before, 0), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -280,5 +280,28 @@ TEST_F(TrainClusterTest, ADyingActorIsRestartedAndTheRunLastsItsDuration) {
   EXPECT_GE(std::count(log.begin(), log.end(), '\n'), 3) << log;
 }
 
+// --listen runs Fast DDS's discovery server with the profiles file's
+// discovery_server profile; a file without it is refused before anything starts.
+TEST_F(TrainClusterTest, ServingARunNeedsTheDiscoveryServerProfileAndNamesTheFileWithoutIt) {
+  const std::string profiles = dir_.path() + "/profiles.xml";
+  WriteFile(profiles,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
+            "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\"><profiles>\n"
+            "  <participant profile_name=\"trackgym_participant\"><rtps/></participant>\n"
+            "</profiles></dds>\n");
+  TrainOptions options = NewRun("served");
+  options.overrides = {"transport.profiles_file=" + profiles};
+  options.listen_port = 21814;
+  try {
+    TrainCluster cluster(PrepareTrainRun(options), options, Tools("exec sleep 60", "exec sleep 60", "exec sleep 60"));
+    ADD_FAILURE() << "a profiles file without the discovery server's profile";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(profiles + " has no participant profile 'discovery_server'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(options.run_dir + "/processes")) << "nothing started";
+}
+
 }  // namespace
 }  // namespace trackgym::launcher
