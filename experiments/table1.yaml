@@ -3,7 +3,17 @@
 #   trackgym experiment --resume runs/table1          # after an interruption
 # Every method is trained on the basic scene, then transferred to the complex
 # scene (its final basic weights start the complex run) and evaluated at 3500,
-# 4000 and 4500 complex episodes, like the paper's rows. Methods run in this
+# 4000 and 4500 complex episodes, like the paper's rows.
+#
+# Updates per episode. The paper trained ~5,500 episodes per scene in ~2
+# weeks on a GPU, so its learning was not short of updates; here the learner
+# is the bottleneck (~7.5 updates/s) and the replay rate limiter fixes the
+# updates per episode. 5,000 basic episodes were ~7,400 updates (17 minutes)
+# and scored 22-49% (docs/table1.md), where an hour of the same preset scores
+# 81-93% (docs/results.md). So the basic stage runs 15,000 episodes (~45
+# minutes), and the complex stage, whose episode counts are the paper's
+# columns, samples each sequence 8 times instead of 4: twice the updates per
+# complex episode. Every method gets the same. Methods run in this
 # order, each with both seeds before the next, so an experiment cut short has
 # whole rows; the order is the one docs/table1.md asks for.
 #
@@ -27,9 +37,10 @@ smoothing: 100
 stages:
   - name: basic
     config: ../configs/basic.yaml
-    max_episodes: 5000
+    max_episodes: 15000
   - name: complex
     config: ../configs/complex.yaml
+    set: [replay.table.samples_per_insert=8]
     init_from: basic
     max_episodes: 4500
     marks: [3500, 4000, 4500]

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "trackgym/common/dds_profiles.h"
 #include "trackgym/common/executable_dir.h"
 #include "trackgym/common/fast_dds_log.h"
 #include "trackgym/common/host_port.h"
@@ -90,10 +91,7 @@ DdsParticipant::DdsParticipant(const TransportConfig& config, const std::string&
   if (!std::filesystem::is_regular_file(profiles_file_)) {
     throw std::runtime_error("DDS profiles file not found: " + profiles_file_);
   }
-  // Loading the same file twice in one process is harmless; a bad file is not.
-  if (factory->load_XML_profiles_file(profiles_file_) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("Fast DDS could not load profiles from " + profiles_file_);
-  }
+  LoadProfilesFile(profiles_file_);
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile("trackgym_participant", qos) !=
       ReturnCode_t::RETCODE_OK) {

@@ -9,9 +9,13 @@ namespace trackgym {
 // `trackgym train --listen` runs with (fast-discovery-server -x NAME@FILE).
 inline constexpr const char* kDiscoveryServerProfile = "discovery_server";
 
+// Loads `profiles_file` into Fast DDS's participant factory; loading the same
+// file twice in one process is harmless. Throws std::runtime_error when Fast
+// DDS cannot load it. Any thread.
+void LoadProfilesFile(const std::string& profiles_file);
+
 // Whether `profiles_file` defines a participant profile named `profile`.
-// Loads the file into Fast DDS's factory (harmless when already loaded);
-// throws std::runtime_error when Fast DDS cannot load it. Any thread.
+// Loads the file first (LoadProfilesFile, which may throw). Any thread.
 bool DefinesParticipantProfile(const std::string& profiles_file, const std::string& profile);
 
 }  // namespace trackgym
