@@ -104,7 +104,10 @@ int ExperimentRunner::Run() {
   const std::vector<GridRun> grid = Grid();
   for (size_t i = 0; i < grid.size(); ++i) {
     const GridRun& run = grid[i];
-    if (fs::exists(run.dir + "/" + kDoneMarker)) continue;
+    if (fs::exists(run.dir + "/" + kDoneMarker)) {
+      DiscardReplayData(run);
+      continue;
+    }
     const double eta = RemainingSeconds(grid, i);
     std::printf("\n[experiment] run %zu of %zu: %s, seed %llu, stage %s%s\n", i + 1, grid.size(),
                 run.method->name.c_str(), static_cast<unsigned long long>(run.seed), run.stage->name.c_str(),
@@ -112,6 +115,7 @@ int ExperimentRunner::Run() {
     std::fflush(stdout);
     if (const int code = Train(run); code != kDone) return code;
     if (const int code = Evaluate(run); code != kDone) return code;
+    DiscardReplayData(run);
     Report();
   }
   Report();
@@ -254,6 +258,22 @@ int ExperimentRunner::Evaluate(const GridRun& run) {
     return kFailed;
   }
   return kDone;
+}
+
+void ExperimentRunner::DiscardReplayData(const GridRun& run) const {
+  if (spec_.keep_replay || !fs::exists(run.dir + "/config.yaml")) return;
+  const run::RunConfig config = LoadConfig<run::RunConfig>(run.dir + "/config.yaml");
+  const fs::path run_dir = fs::absolute(run.dir).lexically_normal();
+  for (const std::string& dir : {config.replay.checkpoint_dir, config.replay.log_dir}) {
+    if (dir.empty() || !fs::exists(dir)) continue;
+    // Only what the run itself owns: a replay directory configured elsewhere may be shared.
+    const fs::path path = fs::absolute(dir).lexically_normal();
+    const fs::path relative = path.lexically_relative(run_dir);
+    if (relative.empty() || relative == "." || *relative.begin() == "..") continue;
+    std::error_code error;
+    fs::remove_all(path, error);
+    if (error) std::fprintf(stderr, "[experiment] cannot delete %s: %s\n", path.c_str(), error.message().c_str());
+  }
 }
 
 void ExperimentRunner::Report() const {

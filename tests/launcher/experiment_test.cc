@@ -58,7 +58,7 @@ class ExperimentTest : public TrackGymTest {
               "  target:\n    behavior: random_waypoints\n    speed: 0.5\n");
     spec_ = dir_.path() + "/spec.yaml";
     WriteFile(spec_,
-              "seeds: [3]\nactors: 1\nsmoothing: 5\n"
+              "seeds: [3]\nactors: 1\nsmoothing: 5\nkeep_replay: false\n"
               "stages:\n"
               "  - {name: basic, config: basic.yaml, max_episodes: 24, marks: [12], duration: 4m}\n"
               "  - {name: complex, config: complex.yaml, init_from: basic, max_episodes: 24, marks: [12], "
@@ -85,6 +85,9 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
   ASSERT_TRUE(PollUntil([&] { return fs::exists(Run("DD", "complex") + "/config.yaml"); }, 240s))
       << ReadTextFile(dir_.path() + "/first.out");
   ASSERT_TRUE(fs::exists(Run("DD", "basic") + "/DONE"));
+  // keep_replay: false. The done run's replay data is gone before the next run starts.
+  EXPECT_FALSE(fs::exists(Run("DD", "basic") + "/replay_checkpoints"));
+  EXPECT_FALSE(fs::exists(Run("DD", "basic") + "/experience_log"));
   const auto done_time = fs::last_write_time(Run("DD", "basic") + "/DONE");
   const std::string basic_episodes = ReadTextFile(Run("DD", "basic") + "/episodes.csv");
   first->Signal(SIGKILL);
@@ -104,7 +107,12 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
   EXPECT_EQ(out.find("run 1 of 4"), std::string::npos) << out;
   EXPECT_NE(out.find("run 2 of 4"), std::string::npos) << out;
   for (const char* method : {"DD", "CNN"}) {
-    for (const char* stage : {"basic", "complex"}) EXPECT_TRUE(fs::exists(Run(method, stage) + "/DONE")) << method << stage;
+    for (const char* stage : {"basic", "complex"}) {
+      EXPECT_TRUE(fs::exists(Run(method, stage) + "/DONE")) << method << stage;
+      EXPECT_FALSE(fs::exists(Run(method, stage) + "/replay_checkpoints")) << method << stage;
+      EXPECT_FALSE(fs::exists(Run(method, stage) + "/experience_log")) << method << stage;
+      EXPECT_TRUE(fs::exists(Run(method, stage) + "/checkpoints")) << method << stage;
+    }
   }
 
   // Every row and mark, in both stages.

@@ -11,7 +11,9 @@
 // its checkpoints (`trackgym train --resume`, after its previous processes
 // have exited) and starts the rest. What is done survives without the replay
 // checkpoints: marks.csv, episodes.csv and the mark checkpoints are enough
-// for the table and figures.
+// for the table and figures. With the spec's keep_replay false, a done run's
+// replay checkpoints and experience log (inside its directory) are deleted
+// once DONE is written, and on every resume.
 //
 // Run() blocks for the whole grid; Stop() (any thread) sends the running
 // `trackgym train` one SIGTERM, so that it stops with its final checkpoints,
@@ -55,6 +57,8 @@ class ExperimentRunner {
   int Train(const GridRun& run);
   int Evaluate(const GridRun& run);
   int WaitFor(int pid);
+  // Deletes a done run's replay data unless the spec keeps it.
+  void DiscardReplayData(const GridRun& run) const;
   void Report() const;
   // Expected seconds of the runs from `next` on, from the done runs' pace.
   double RemainingSeconds(const std::vector<GridRun>& grid, size_t next) const;

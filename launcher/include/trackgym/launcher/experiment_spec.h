@@ -76,6 +76,9 @@ struct ExperimentSpec {
   std::vector<uint64_t> seeds{1};
   int actors = 0;            // per run; 0: trackgym train's default (one per core)
   int smoothing = 100;       // episodes in the figures' moving averages
+  // false: a done run's replay checkpoints and experience log are deleted
+  // (they serve only to resume it; ~2.5 GB per run of experiments/table1.yaml).
+  bool keep_replay = true;
   std::vector<ExperimentMethod> methods;
   std::vector<ExperimentStage> stages;
   ExperimentEvaluation evaluation;
@@ -84,6 +87,7 @@ struct ExperimentSpec {
     a->Visit("seeds", &seeds);
     a->Visit("actors", &actors);
     a->Visit("smoothing", &smoothing);
+    a->Visit("keep_replay", &keep_replay);
     a->Visit("methods", &methods);
     a->Visit("stages", &stages);
     a->Visit("evaluation", &evaluation);
