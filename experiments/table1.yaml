@@ -32,16 +32,34 @@
 # Dueling_Double_Ours with the reward exactly as printed (eqs. 1–3 at full
 # scale, no cap, no approach term).
 seeds: [1, 2]
+# A done run keeps its weights, marks and CSVs; its replay checkpoints and
+# experience log (~2.5 GB) only served to resume it.
+keep_replay: false
 actors: 2
 smoothing: 100
 stages:
   - name: basic
     config: ../configs/basic.yaml
     max_episodes: 15000
+  # The complex task's geometry in the open basic scene: the curriculum of
+  # configs/complex.yaml (each level 5 m farther and 30° wider, up to 21–30 m
+  # and 135° off the heading at level 3, so outside the field of view at the
+  # start) over the hovering target, without obstacles. The basic stage never
+  # shows these targets: its 94% policy scored 6% at complex level 3 even
+  # with no obstacles, which the scripted pursuit solves 100% of the time
+  # (docs/table1.md, v3). This way the complex stage has only obstacles and
+  # a moving target left to learn.
+  - name: basic_wide
+    config: ../configs/basic.yaml
+    set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
+          training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
+          env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30]
+    init_from: basic
+    max_episodes: 5000
   - name: complex
     config: ../configs/complex.yaml
     set: [replay.table.samples_per_insert=8]
-    init_from: basic
+    init_from: basic_wide
     max_episodes: 4500
     marks: [3500, 4000, 4500]
 evaluation:
