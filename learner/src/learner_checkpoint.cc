@@ -71,14 +71,19 @@ Status R2d2Learner::LoadWeights(const std::string& path) {
   CheckpointState state;
   if (Status s = ReadCheckpointState(dir, policy::ArchitectureSignature(online_), model_, &state); !s.ok()) return s;
   policy::QNetwork online(model_), target(model_);
+  // The policy a checkpoint is evaluated with is its averaged network when it
+  // has one; that policy, not the online snapshot (which scored 61% where the
+  // average scored 94%, docs/table1.md), starts the new run as online and
+  // target network alike, like any run's first update.
+  const bool averaged = fs::exists(dir / kAveragedWeights);
   try {
-    torch::load(online, (dir / "online.pt").string());
-    torch::load(target, (dir / "target.pt").string());
+    torch::load(online, (dir / (averaged ? kAveragedWeights : "online.pt")).string());
+    if (!averaged) torch::load(target, (dir / "target.pt").string());
   } catch (const c10::Error& e) {
     return Status::DataLoss(std::string("checkpoint ") + path + ": " + e.what_without_backtrace());
   }
   policy::CopyParameters(online, online_);
-  policy::CopyParameters(target, target_);
+  policy::CopyParameters(averaged ? online : target, target_);
   if (averaged_) policy::CopyParameters(online_, averaged_);
   return Status::Ok();
 }

@@ -402,5 +402,36 @@ TEST_F(CheckpointTest, WeightsAloneTransferToANewRun) {
   EXPECT_EQ(transfer.updates(), 0);
 }
 
+TEST_F(CheckpointTest, TransferStartsFromThePolicyTheCheckpointIsEvaluatedWith) {
+  torch::manual_seed(9);
+  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 8);
+  LearningConfig averaging = TinyLearning();
+  averaging.policy_averaging = 0.3;
+  R2d2Learner averaged(TinyModel(), averaging);
+  R2d2Learner plain(TinyModel(), TinyLearning());
+  for (int i = 0; i < 3; ++i) {
+    averaged.Update(batch);
+    plain.Update(batch);
+  }
+  const auto evaluated = policy::ExportWeights(averaged.policy()).bytes;
+  ASSERT_NE(evaluated, policy::ExportWeights(averaged.online()).bytes);
+  ASSERT_TRUE(averaged.SaveCheckpoint(Path("averaged")).ok());
+  ASSERT_TRUE(plain.SaveCheckpoint(Path("plain")).ok());
+
+  // From a run with averaging: its average is online, target and average of the new run.
+  R2d2Learner from_averaged(TinyModel(), averaging);
+  ASSERT_TRUE(from_averaged.LoadWeights(Path("averaged")).ok());
+  EXPECT_EQ(policy::ExportWeights(from_averaged.online()).bytes, evaluated);
+  EXPECT_EQ(policy::ExportWeights(from_averaged.target()).bytes, evaluated);
+  EXPECT_EQ(policy::ExportWeights(from_averaged.policy()).bytes, evaluated);
+  EXPECT_EQ(from_averaged.updates(), 0);
+  // From a run without: its online and target networks.
+  R2d2Learner from_plain(TinyModel(), averaging);
+  ASSERT_TRUE(from_plain.LoadWeights(Path("plain")).ok());
+  EXPECT_EQ(policy::ExportWeights(from_plain.online()).bytes, policy::ExportWeights(plain.online()).bytes);
+  EXPECT_EQ(policy::ExportWeights(from_plain.target()).bytes, policy::ExportWeights(plain.target()).bytes);
+  EXPECT_EQ(policy::ExportWeights(from_plain.policy()).bytes, policy::ExportWeights(plain.online()).bytes);
+}
+
 }  // namespace
 }  // namespace trackgym::learner

@@ -81,8 +81,11 @@ class R2d2Learner {
   // not match it, kInvalidArgument for another architecture. On error the
   // learner is unchanged.
   Status LoadCheckpoint(const std::string& path);
-  // Transfer: only the network weights (online and target; the average starts from online) of the checkpoint
-  // at `path`; the optimizer, the update count and the rest stay as they are.
+  // Transfer: only the network weights of the checkpoint at `path`, the
+  // optimizer, the update count and the rest stay as they are. The policy the
+  // checkpoint is evaluated with (its averaged network, else its online one)
+  // becomes the online network and the average; the target is the same
+  // network, or the checkpoint's target when it has no average.
   // kInvalidArgument naming both networks' shapes when they differ.
   Status LoadWeights(const std::string& path);
 
