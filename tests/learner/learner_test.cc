@@ -243,6 +243,24 @@ TEST(R2d2LearnerTest, TargetNetworkIsCopiedEveryKUpdates) {
 class CheckpointTest : public ::testing::Test {
  protected:
   std::string Path(const std::string& name) const { return dir_.path() + "/" + name; }
+  static LearningConfig Averaging() {
+    LearningConfig averaging = TinyLearning();
+    averaging.policy_averaging = 0.3;
+    return averaging;
+  }
+  // Three updates of `averaged` (made with Averaging()) and `plain` on one
+  // batch, then checkpoints "averaged" and "plain".
+  void UpdateAndSave(R2d2Learner& averaged, R2d2Learner& plain) {
+    torch::manual_seed(8);
+    const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 8);
+    for (int i = 0; i < 3; ++i) {
+      averaged.Update(batch);
+      plain.Update(batch);
+    }
+    ASSERT_NE(policy::ExportWeights(averaged.policy()).bytes, policy::ExportWeights(averaged.online()).bytes);
+    ASSERT_TRUE(averaged.SaveCheckpoint(Path("averaged")).ok());
+    ASSERT_TRUE(plain.SaveCheckpoint(Path("plain")).ok());
+  }
   trackgym::testing::TempDir dir_;
 };
 
@@ -353,19 +371,9 @@ TEST_F(CheckpointTest, AnotherArchitectureIsRefused) {
 }
 
 TEST_F(CheckpointTest, LoadPolicyActsWithTheAveragedWeightsOrWithoutAveragingTheOnlineOnes) {
-  torch::manual_seed(8);
-  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 8);
-  LearningConfig averaging = TinyLearning();
-  averaging.policy_averaging = 0.3;
-  R2d2Learner averaged(TinyModel(), averaging);
+  R2d2Learner averaged(TinyModel(), Averaging());
   R2d2Learner plain(TinyModel(), TinyLearning());
-  for (int i = 0; i < 3; ++i) {
-    averaged.Update(batch);
-    plain.Update(batch);
-  }
-  ASSERT_NE(policy::ExportWeights(averaged.policy()).bytes, policy::ExportWeights(averaged.online()).bytes);
-  ASSERT_TRUE(averaged.SaveCheckpoint(Path("averaged")).ok());
-  ASSERT_TRUE(plain.SaveCheckpoint(Path("plain")).ok());
+  ASSERT_NO_FATAL_FAILURE(UpdateAndSave(averaged, plain));
 
   LoadedPolicy loaded;
   ASSERT_TRUE(LoadPolicy(Path("averaged"), TinyModel(), 1, &loaded).ok());
@@ -403,30 +411,20 @@ TEST_F(CheckpointTest, WeightsAloneTransferToANewRun) {
 }
 
 TEST_F(CheckpointTest, TransferStartsFromThePolicyTheCheckpointIsEvaluatedWith) {
-  torch::manual_seed(9);
-  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 8);
-  LearningConfig averaging = TinyLearning();
-  averaging.policy_averaging = 0.3;
-  R2d2Learner averaged(TinyModel(), averaging);
+  R2d2Learner averaged(TinyModel(), Averaging());
   R2d2Learner plain(TinyModel(), TinyLearning());
-  for (int i = 0; i < 3; ++i) {
-    averaged.Update(batch);
-    plain.Update(batch);
-  }
+  ASSERT_NO_FATAL_FAILURE(UpdateAndSave(averaged, plain));
   const auto evaluated = policy::ExportWeights(averaged.policy()).bytes;
-  ASSERT_NE(evaluated, policy::ExportWeights(averaged.online()).bytes);
-  ASSERT_TRUE(averaged.SaveCheckpoint(Path("averaged")).ok());
-  ASSERT_TRUE(plain.SaveCheckpoint(Path("plain")).ok());
 
   // From a run with averaging: its average is online, target and average of the new run.
-  R2d2Learner from_averaged(TinyModel(), averaging);
+  R2d2Learner from_averaged(TinyModel(), Averaging());
   ASSERT_TRUE(from_averaged.LoadWeights(Path("averaged")).ok());
   EXPECT_EQ(policy::ExportWeights(from_averaged.online()).bytes, evaluated);
   EXPECT_EQ(policy::ExportWeights(from_averaged.target()).bytes, evaluated);
   EXPECT_EQ(policy::ExportWeights(from_averaged.policy()).bytes, evaluated);
   EXPECT_EQ(from_averaged.updates(), 0);
   // From a run without: its online and target networks.
-  R2d2Learner from_plain(TinyModel(), averaging);
+  R2d2Learner from_plain(TinyModel(), Averaging());
   ASSERT_TRUE(from_plain.LoadWeights(Path("plain")).ok());
   EXPECT_EQ(policy::ExportWeights(from_plain.online()).bytes, policy::ExportWeights(plain.online()).bytes);
   EXPECT_EQ(policy::ExportWeights(from_plain.target()).bytes, policy::ExportWeights(plain.target()).bytes);
