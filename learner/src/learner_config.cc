@@ -27,6 +27,8 @@ void LearningConfig::Validate() const {
   ConfigCheck(learning_rate > 0 && learning_rate < 1, "learning_rate", Str(learning_rate), "must be in (0, 1)");
   ConfigCheck(learning_rate_decay_updates >= 0, "learning_rate_decay_updates",
               std::to_string(learning_rate_decay_updates), "must be >= 0 (0: constant learning rate)");
+  ConfigCheck(learning_rate_warmup_updates >= 0, "learning_rate_warmup_updates",
+              std::to_string(learning_rate_warmup_updates), "must be >= 0 (0: no warm-up)");
   if (learning_rate_decay_updates > 0) {
     ConfigCheck(learning_rate_final > 0 && learning_rate_final <= learning_rate, "learning_rate_final",
                 Str(learning_rate_final), "must be in (0, learning_rate] when learning_rate_decay_updates is set");
@@ -48,10 +50,16 @@ int BurnInSteps(const policy::ModelConfig& model, const LearningConfig& learning
 }
 
 double LearningConfig::LearningRateAt(int64_t update) const {
-  if (learning_rate_decay_updates == 0) return learning_rate;
-  const double progress =
-      std::min(1.0, static_cast<double>(update) / static_cast<double>(learning_rate_decay_updates));
-  return learning_rate + progress * (learning_rate_final - learning_rate);
+  double rate = learning_rate;
+  if (learning_rate_decay_updates > 0) {
+    const double progress =
+        std::min(1.0, static_cast<double>(update) / static_cast<double>(learning_rate_decay_updates));
+    rate += progress * (learning_rate_final - learning_rate);
+  }
+  if (update < learning_rate_warmup_updates) {
+    rate *= static_cast<double>(update + 1) / static_cast<double>(learning_rate_warmup_updates);
+  }
+  return rate;
 }
 
 void ApplyAlgorithmPreset(LearningConfig* learning, policy::ModelConfig* model) {

@@ -17,6 +17,7 @@
 #include "learner_batches.h"
 #include "small_disk.h"
 #include "trackgym/common/checkpoint_directory.h"
+#include "trackgym/common/config_error.h"
 #include "trackgym/learner/load_policy.h"
 #include "trackgym/policy/acting_policy.h"
 #include "trackgym/learner/sequence_targets.h"
@@ -171,6 +172,20 @@ TEST(R2d2LearnerTest, LearningRateFallsLinearlyToItsFinalValueThenStays) {
   const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 4);
   const double expected[] = {1e-3, 7.75e-4, 5.5e-4, 3.25e-4, 1e-4, 1e-4};
   for (double lr : expected) EXPECT_NEAR(learner.Update(batch).learning_rate, lr, 1e-12);
+}
+
+TEST(R2d2LearnerTest, WarmUpRisesLinearlyToTheScheduleThenFollowsIt) {
+  LearningConfig learning = TinyLearning();
+  learning.learning_rate = 1e-3;
+  learning.learning_rate_final = 1e-4;
+  learning.learning_rate_decay_updates = 4;
+  learning.learning_rate_warmup_updates = 2;
+  R2d2Learner learner(TinyModel(), learning);
+  const TrainingBatch batch = RandomBatch(TinyModel(), 2, 6, 4);
+  const double expected[] = {0.5 * 1e-3, 7.75e-4, 5.5e-4, 3.25e-4, 1e-4};
+  for (double lr : expected) EXPECT_NEAR(learner.Update(batch).learning_rate, lr, 1e-12);
+  learning.learning_rate_warmup_updates = -1;
+  EXPECT_THROW(learning.Validate(), trackgym::ConfigError);
 }
 
 TEST(R2d2LearnerTest, Bfloat16PassesGiveTheFloat32ValuesWithinBfloat16Precision) {

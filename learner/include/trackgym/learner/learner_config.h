@@ -36,6 +36,11 @@ struct LearningConfig {
   // less, so that checkpoints minutes apart agree (docs/results.md).
   double learning_rate_final = 0;
   int64_t learning_rate_decay_updates = 0;
+  // The learning rate rises linearly from learning_rate / N to the schedule
+  // above over the first N updates; 0: none. A fresh Adam moves every weight
+  // by about the learning rate from its first update on, whatever the
+  // gradient's size, which unlearns a transferred policy (--init-from).
+  int64_t learning_rate_warmup_updates = 0;
   double adam_epsilon = 1e-3;
   double max_grad_norm = 40.0;
   double priority_eta = 0.9;        // priority = η max|δ| + (1 − η) mean|δ|
@@ -68,6 +73,7 @@ struct LearningConfig {
     a->Visit("learning_rate", &learning_rate);
     a->Visit("learning_rate_final", &learning_rate_final);
     a->Visit("learning_rate_decay_updates", &learning_rate_decay_updates);
+    a->Visit("learning_rate_warmup_updates", &learning_rate_warmup_updates);
     a->Visit("adam_epsilon", &adam_epsilon);
     a->Visit("max_grad_norm", &max_grad_norm);
     a->Visit("priority_eta", &priority_eta);
