@@ -49,16 +49,22 @@ stages:
   # with no obstacles, which the scripted pursuit solves 100% of the time
   # (docs/table1.md, v3). This way the complex stage has only obstacles and
   # a moving target left to learn.
+  #
+  # A transferred stage samples only once its table holds 2,000 sequences
+  # (~150 basic episodes), not 200: trained on the first 200 sequences of a
+  # new table, the 94% basic policy fell to 48% within 1,000 updates on the
+  # basic task itself, and to 90% with 2,000 (docs/table1.md, session 28).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
           training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
-          env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30]
+          env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30,
+          replay.table.min_size_to_sample=2000]
     init_from: basic
     max_episodes: 5000
   - name: complex
     config: ../configs/complex.yaml
-    set: [replay.table.samples_per_insert=8]
+    set: [replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000]
     init_from: basic_wide
     max_episodes: 4500
     marks: [3500, 4000, 4500]
