@@ -114,8 +114,10 @@ void CheckGl(const char* where) {
 RgbdCamera::RgbdCamera(const CameraConfig& config, double target_size)
     : config_(config),
       target_size_(target_size),
-      color_buffer_(static_cast<size_t>(config.width) * config.height * 4),
-      depth_buffer_(static_cast<size_t>(config.width) * config.height) {
+      color_buffer_(static_cast<size_t>(config.width) * config.height * config.supersampling *
+                    config.supersampling * 4),
+      depth_buffer_(static_cast<size_t>(config.width) * config.height * config.supersampling *
+                    config.supersampling) {
   // llvmpipe's worker threads cost more than they give at these image sizes
   // (measured: 1828 vs 2473 steps/s at 90×256); a user's setting wins.
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
@@ -149,8 +151,8 @@ RgbdCamera::~RgbdCamera() {
 }
 
 void RgbdCamera::MakeCurrent() {
-  if (!OSMesaMakeCurrent(context_, color_buffer_.data(), GL_UNSIGNED_BYTE, config_.width,
-                         config_.height)) {
+  if (!OSMesaMakeCurrent(context_, color_buffer_.data(), GL_UNSIGNED_BYTE, config_.width * config_.supersampling,
+                         config_.height * config_.supersampling)) {
     throw std::runtime_error("OSMesa: cannot make the context current");
   }
 }
@@ -232,9 +234,10 @@ void RgbdCamera::DrawTarget(const Eigen::Vector3d& p, double yaw) const {
 void RgbdCamera::Render(const Eigen::Isometry3d& camera_pose, const Eigen::Vector3d& target_position,
                         double target_yaw, RgbdFrame* frame) {
   MakeCurrent();
-  const int w = config_.width, h = config_.height;
+  const int w = config_.width, h = config_.height, ss = config_.supersampling;
+  const int sw = w * ss, sh = h * ss;  // the rendered samples
   const double n = config_.near_clip, f = config_.max_depth;
-  glViewport(0, 0, w, h);
+  glViewport(0, 0, sw, sh);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   const double right = n * std::tan(config_.horizontal_fov_deg * kPi / 360.0);
@@ -256,7 +259,7 @@ void RgbdCamera::Render(const Eigen::Isometry3d& camera_pose, const Eigen::Vecto
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glCallList(scene_list_);
   DrawTarget(target_position, target_yaw);
-  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_buffer_.data());
+  glReadPixels(0, 0, sw, sh, GL_DEPTH_COMPONENT, GL_FLOAT, depth_buffer_.data());
   glFinish();
   CheckGl("render");
 
@@ -264,15 +267,24 @@ void RgbdCamera::Render(const Eigen::Isometry3d& camera_pose, const Eigen::Vecto
   frame->height = h;
   frame->rgb.resize(static_cast<size_t>(w) * h * 3);
   frame->depth.resize(static_cast<size_t>(w) * h);
+  const int samples = ss * ss;
   for (int row = 0; row < h; ++row) {
-    const int gl_row = h - 1 - row;  // GL's first row is the bottom one
+    // GL's first row is the bottom one: pixel row `row` is sample rows [gl_row0, gl_row0 + ss).
+    const int gl_row0 = (h - 1 - row) * ss;
     for (int col = 0; col < w; ++col) {
-      const size_t src = static_cast<size_t>(gl_row) * w + col, dst = static_cast<size_t>(row) * w + col;
-      const uint8_t* c = &color_buffer_[src * 4];
-      frame->rgb[dst * 3 + 0] = c[0];
-      frame->rgb[dst * 3 + 1] = c[1];
-      frame->rgb[dst * 3 + 2] = c[2];
-      const double ndc = 2.0 * depth_buffer_[src] - 1.0;
+      int sum[3] = {0, 0, 0};
+      float nearest = 1.0f;  // in depth-buffer units, monotonic in distance
+      for (int dy = 0; dy < ss; ++dy) {
+        for (int dx = 0; dx < ss; ++dx) {
+          const size_t src = static_cast<size_t>(gl_row0 + dy) * sw + col * ss + dx;
+          const uint8_t* c = &color_buffer_[src * 4];
+          for (int k = 0; k < 3; ++k) sum[k] += c[k];
+          nearest = std::min(nearest, depth_buffer_[src]);
+        }
+      }
+      const size_t dst = static_cast<size_t>(row) * w + col;
+      for (int k = 0; k < 3; ++k) frame->rgb[dst * 3 + k] = static_cast<uint8_t>((sum[k] + samples / 2) / samples);
+      const double ndc = 2.0 * nearest - 1.0;
       const double z = 2.0 * n * f / (f + n - ndc * (f - n));
       frame->depth[dst] = static_cast<float>(std::min(z, f));
     }

@@ -78,6 +78,8 @@ void CameraConfig::Validate() const {
               Str(horizontal_fov_deg), "must be in (10, 170)");
   Positive(near_clip, "near_clip");
   ConfigCheck(max_depth > near_clip, "max_depth", Str(max_depth), "must exceed near_clip");
+  ConfigCheck(supersampling >= 1 && supersampling <= 8, "supersampling", std::to_string(supersampling),
+              "must be in [1, 8]");
 }
 
 void SceneConfig::Validate() const {

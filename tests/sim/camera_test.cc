@@ -84,5 +84,44 @@ TEST_F(CameraTest, SkyReadsMaxDepthAndGroundIsNearerBelowTheHorizon) {
   EXPECT_NEAR(frame.depth[44 * 128 + 64], 5.0 / std::tan(angle), 0.3);
 }
 
+// A target 28 m ahead, raised half a pixel row off the optical axis: no pixel
+// centre hits its 8 cm body. One sample per pixel shows nothing; 8 × 8
+// samples show it as pixels of the target's colour mixed into the sky's, at
+// its distance.
+TEST_F(CameraTest, SupersampledPixelsShowATargetThatNoPixelCentreHits) {
+  const double distance = 28.0;
+  const double row_angle = 2 * std::atan(std::tan(M_PI / 4) * 45.0 / 128.0) / 45;  // vertical angle per pixel
+  const Eigen::Vector3d eye(0, 0, 60);  // high up: sky behind the target
+  const Eigen::Vector3d target = eye + Eigen::Vector3d(distance, 0, distance * std::tan(row_angle / 2));
+  const uint8_t sky[3] = {140, 184, 235};  // the clear colour, 0.55 0.72 0.92
+  const auto shown = [&](int supersampling, int* coloured, int* near) {
+    CameraConfig config;
+    config.supersampling = supersampling;
+    RgbdCamera camera(config, 0.6);
+    camera.SetScene(Scene{});
+    RgbdFrame frame;
+    camera.Render(PoseAt(eye, 0), target, 0, &frame);
+    ASSERT_EQ(frame.width, 128);
+    ASSERT_EQ(frame.height, 45);
+    *coloured = *near = 0;
+    for (size_t i = 0; i < frame.depth.size(); ++i) {
+      bool differs = false;
+      for (int k = 0; k < 3; ++k) differs |= std::abs(frame.rgb[i * 3 + k] - sky[k]) > 2;
+      *coloured += differs;
+      if (frame.depth[i] < config.max_depth) {
+        ++*near;
+        EXPECT_NEAR(frame.depth[i], distance, 0.5);
+      }
+    }
+  };
+  int coloured = 0, near = 0;
+  ASSERT_NO_FATAL_FAILURE(shown(1, &coloured, &near));
+  EXPECT_EQ(coloured, 0);
+  EXPECT_EQ(near, 0);
+  ASSERT_NO_FATAL_FAILURE(shown(8, &coloured, &near));
+  EXPECT_GE(coloured, 2);
+  EXPECT_GE(near, 2);
+}
+
 }  // namespace
 }  // namespace trackgym::sim

@@ -2,7 +2,8 @@
 // RgbdCamera: a forward-facing pinhole camera rendered off-screen with OSMesa
 // (llvmpipe): RGB (uint8, HWC, top row first) and depth in metres along the
 // optical axis (planar depth, from the linearised depth buffer; sky and
-// anything beyond max_depth read max_depth).
+// anything beyond max_depth read max_depth). With config.supersampling s > 1
+// each pixel is the mean colour and the nearest depth of s × s samples.
 //
 // The static scene is compiled into a display list by SetScene(); Render()
 // draws it plus the target drone from the given pose. Each camera owns its

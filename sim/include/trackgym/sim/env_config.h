@@ -94,12 +94,19 @@ struct CameraConfig {
   double horizontal_fov_deg = 90.0;
   double near_clip = 0.1;   // m
   double max_depth = 100.0; // m; farther (and sky) reads as max_depth
+  // Each pixel is rendered as supersampling × supersampling samples: its
+  // colour is their mean (what a real sensor's pixel integrates), its depth
+  // the nearest sample's. At 1 a pixel shows what its centre hits, so the
+  // target, 8 cm tall seen edge-on, shows in the first frame of 36% of
+  // basic episodes 10–15 m away and of 2–4% beyond 15 m (docs/simulator.md).
+  int supersampling = 1;
   template <typename A> void Serialize(A* a) {
     a->Visit("width", &width);
     a->Visit("height", &height);
     a->Visit("horizontal_fov_deg", &horizontal_fov_deg);
     a->Visit("near_clip", &near_clip);
     a->Visit("max_depth", &max_depth);
+    a->Visit("supersampling", &supersampling);
   }
   void Validate() const;
 };
