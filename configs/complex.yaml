@@ -29,6 +29,11 @@ env:
     bearing_step_deg: 30
     speed_step: 0.2
   max_steps: 150
+  # 4×4 samples per pixel: with one, the 8 cm tall target shows in the first
+  # frame of 11% of episodes 15–20 m away and 4% at 25–30 m; with 4×4, in
+  # 100% and 88% (docs/simulator.md). Levels 2–3 start it 16–30 m away.
+  camera:
+    supersampling: 4
 training:
   curriculum:
     enabled: true

@@ -48,7 +48,9 @@ stages:
   # shows these targets: its 94% policy scored 6% at complex level 3 even
   # with no obstacles, which the scripted pursuit solves 100% of the time
   # (docs/table1.md, v3). This way the complex stage has only obstacles and
-  # a moving target left to learn.
+  # a moving target left to learn. Its camera renders 4×4 samples per pixel,
+  # as configs/complex.yaml's does: with one, the target is invisible in
+  # almost every first frame beyond 15 m (docs/simulator.md).
   #
   # A transferred stage samples only once its table holds 2,000 sequences
   # (~150 basic episodes), not 200: trained on the first 200 sequences of a
@@ -58,7 +60,7 @@ stages:
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
           training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
-          env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30,
+          env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30, env.camera.supersampling=4,
           replay.table.min_size_to_sample=2000]
     init_from: basic
     max_episodes: 5000
