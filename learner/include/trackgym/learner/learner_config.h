@@ -39,7 +39,9 @@ struct LearningConfig {
   // The learning rate rises linearly from learning_rate / N to the schedule
   // above over the first N updates; 0: none. A fresh Adam moves every weight
   // by about the learning rate from its first update on, whatever the
-  // gradient's size, which unlearns a transferred policy (--init-from).
+  // gradient's size: a warm-up is the usual guard when fine-tuning. No preset
+  // uses it: what unlearned Table I's transferred policy was a new replay
+  // table, not the learning rate (docs/table1.md, v4).
   int64_t learning_rate_warmup_updates = 0;
   double adam_epsilon = 1e-3;
   double max_grad_norm = 40.0;
