@@ -21,6 +21,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/poll_until.h"
 #include "trackgym/run/run_config.h"
+#include "trackgym/launcher/experiment_spec.h"
 #include "trackgym/launcher/shm_janitor.h"
 
 namespace trackgym::testing {
@@ -163,6 +164,40 @@ TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
   out = error("methods:\n  - {name: A, set: [learner.gama=0.9]}\n" + stage);
   EXPECT_NE(out.find("learner.gama"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(out_ + "/spec.yaml")) << "nothing started";
+}
+
+// The shipped Table I spec loads with every run config of its grid, and its
+// stages are what docs/table1.md says they are.
+TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
+  const launcher::ExperimentSpec spec =
+      launcher::LoadExperimentSpec(std::string(TRACKGYM_SOURCE_DIR) + "/experiments/table1.yaml");
+  ASSERT_EQ(spec.methods.size(), 7u);
+  EXPECT_EQ(spec.methods[0].name, "Dueling_Double_Ours");
+  ASSERT_EQ(spec.stages.size(), 3u);
+  EXPECT_FALSE(spec.keep_replay);
+  const auto config = [&](size_t stage) {
+    return launcher::ExperimentRunConfig(spec, spec.methods[0], spec.stages[stage], 1,
+                                         stage == 0 ? "" : "checkpoint-of-" + spec.stages[stage - 1].name);
+  };
+  const run::RunConfig basic = config(0), wide = config(1), complex = config(2);
+  EXPECT_EQ(spec.stages[1].init_from, "basic");
+  EXPECT_EQ(spec.stages[2].init_from, "basic_wide");
+  EXPECT_EQ(basic.env.camera.supersampling, 1);
+  EXPECT_FALSE(basic.training.curriculum.enabled);
+  // basic_wide: the complex curriculum's geometry and camera in the basic scene.
+  EXPECT_EQ(wide.env.scene.kind, "basic");
+  EXPECT_TRUE(wide.training.curriculum.enabled);
+  EXPECT_EQ(wide.env.curriculum.max_level, complex.env.curriculum.max_level);
+  EXPECT_EQ(wide.env.curriculum.max_distance + 3 * wide.env.curriculum.distance_step,
+            complex.env.curriculum.max_distance + 3 * complex.env.curriculum.distance_step);
+  EXPECT_EQ(wide.env.curriculum.bearing_step_deg, complex.env.curriculum.bearing_step_deg);
+  EXPECT_EQ(wide.env.camera.supersampling, 4);
+  EXPECT_EQ(complex.env.camera.supersampling, 4);
+  for (const run::RunConfig* transferred : {&wide, &complex}) {
+    EXPECT_EQ(transferred->replay.table.min_size_to_sample, 2000);
+    EXPECT_FALSE(transferred->training.init_from.empty());
+  }
+  EXPECT_EQ(complex.replay.table.samples_per_insert, 8);
 }
 
 TEST_F(ExperimentTest, InitFromANetworkThatDoesNotFitIsRefusedNamingBothShapes) {
