@@ -10,6 +10,7 @@ target_link_libraries(trackgym_actor_config PUBLIC trackgym_policy_config)
 trackgym_strict_warnings(trackgym_actor_config)
 
 add_library(trackgym_actor STATIC
+  src/episode_level.cc
   src/episode_runner.cc
   src/frame_history.cc
   src/observation_encoder.cc

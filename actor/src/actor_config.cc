@@ -25,6 +25,8 @@ void ActorConfig::Validate() const {
               std::to_string(exploration_duration_exponent), "must be > 0");
   ConfigCheck(wait_for_weights_s >= 0, "wait_for_weights_s", std::to_string(wait_for_weights_s), "must be >= 0");
   ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
+  ConfigCheck(lower_level_share >= 0 && lower_level_share <= 1, "lower_level_share",
+              std::to_string(lower_level_share), "must be in [0, 1]");
   ConfigCheck(zstd_level >= 1 && zstd_level <= 19, "zstd_level", std::to_string(zstd_level), "must be in [1, 19]");
 }
 

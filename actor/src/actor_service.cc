@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "trackgym/actor/episode_level.h"
 #include "trackgym/actor/run_seeds.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/policy/weights_message.h"
@@ -146,7 +147,8 @@ bool ActorService::Publish(std::vector<msg::Sequence>&& sequences, const StopTok
 
 bool ActorService::RunEpisode(const StopToken& stop) {
   FollowCurriculum();
-  runner_.env().set_curriculum_level(level_);
+  const uint64_t episode_seed = EpisodeSeed(config_.actor.seed, options_.actor_id, static_cast<uint64_t>(episodes_));
+  runner_.env().set_curriculum_level(EpisodeLevel(level_, config_.actor.lower_level_share, episode_seed));
   const uint64_t episode_id = next_episode_id_++;
   EpisodeHooks hooks;
   hooks.before_act = [this] {
@@ -161,9 +163,7 @@ bool ActorService::RunEpisode(const StopToken& stop) {
     return !stop.stopped();
   };
   const std::optional<sim::StepResult> last =
-      runner_.Run(episode_id,
-                  EpisodeSeed(config_.actor.seed, options_.actor_id, static_cast<uint64_t>(episodes_)),
-                  epsilon_.Value(runner_.env_steps()), hooks);
+      runner_.Run(episode_id, episode_seed, epsilon_.Value(runner_.env_steps()), hooks);
   if (!last) return false;
   PublishResult(episode_id, *last);
   return true;

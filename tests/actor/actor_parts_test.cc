@@ -2,11 +2,14 @@
 // (what the actor acted on is what is learned), and the actor's parts.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "trackgym/actor/actor_config.h"
+#include "trackgym/actor/episode_level.h"
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
+#include "trackgym/actor/run_seeds.h"
 #include "trackgym/actor/sequence_builder.h"
 #include "trackgym/actor/weights_follower.h"
 #include "trackgym/common/message_validation.h"
@@ -31,6 +34,45 @@ TEST(ActorConfigTest, ExplorationKeysReachTheSchedules) {
   c.exploration_duration_exponent = 3;
   EXPECT_EQ(c.exploration_options().max_duration, 7);
   EXPECT_DOUBLE_EQ(c.exploration_options().duration_exponent, 3);
+}
+
+TEST(EpisodeLevelTest, WithoutAShareOrAboveLevelZeroEveryEpisodeIsAtTheCurrentLevel) {
+  for (uint64_t e = 0; e < 200; ++e) {
+    const uint64_t seed = EpisodeSeed(1, 0, e);
+    EXPECT_EQ(EpisodeLevel(3, 0.0, seed), 3);
+    EXPECT_EQ(EpisodeLevel(0, 0.5, seed), 0);
+    EXPECT_EQ(EpisodeLevel(0, 1.0, seed), 0);
+  }
+}
+
+// A share p of episodes at a lower level, each lower level equally often;
+// the same seed gives the same level.
+TEST(EpisodeLevelTest, TheShareOfEpisodesRehearsesTheLowerLevelsUniformly) {
+  constexpr int kEpisodes = 40000;
+  std::array<int, 4> count{};
+  for (uint64_t e = 0; e < kEpisodes; ++e) {
+    const uint64_t seed = EpisodeSeed(7, 1, e);
+    const int level = EpisodeLevel(3, 0.4, seed);
+    ASSERT_GE(level, 0);
+    ASSERT_LE(level, 3);
+    ASSERT_EQ(level, EpisodeLevel(3, 0.4, seed));
+    ++count[level];
+  }
+  // Binomial standard deviations: 0.0024 for the current level's share, 0.0017 for each lower one's.
+  EXPECT_NEAR(count[3] / double(kEpisodes), 0.6, 0.012);
+  for (int level = 0; level < 3; ++level) EXPECT_NEAR(count[level] / double(kEpisodes), 0.4 / 3, 0.009) << level;
+  for (uint64_t e = 0; e < 200; ++e) EXPECT_LT(EpisodeLevel(2, 1.0, EpisodeSeed(7, 1, e)), 2);
+}
+
+TEST(ActorConfigTest, ALowerLevelShareOutsideZeroToOneIsRefusedByName) {
+  ActorConfig c;
+  c.lower_level_share = 1.5;
+  try {
+    c.Validate();
+    FAIL() << "accepted lower_level_share 1.5";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("lower_level_share"), std::string::npos) << e.what();
+  }
 }
 
 policy::ModelConfig SmallModel() {

@@ -269,6 +269,23 @@ TEST_F(ActorServiceTest, PlaysEachEpisodeAtTheCurriculumLevelPublishedBeforeIt) 
   EXPECT_EQ(service.curriculum_level(), 1);
 }
 
+// Rehearsal: the episodes of lower_level_share are played (and reported) at
+// easier levels, while the actor follows the curriculum's level.
+TEST_F(ActorServiceTest, EpisodesOfTheLowerLevelShareArePlayedAtEasierLevels) {
+  run::RunConfig config = TinyConfig();
+  config.actor.lower_level_share = 1.0;
+  InProcessLink link;
+  link.Feed(WeightsOf(ActingModel(config), 7, 1));
+  link.Feed(Level(2));
+  ActorService service(run::EpisodeSections(config), Options(0, 1, 3), &link);
+  RunToTheEnd(service);
+
+  const auto results = link.results();
+  ASSERT_EQ(results.size(), 3u);
+  for (const auto& r : results) EXPECT_LT(r.curriculum_level(), 2u);
+  EXPECT_EQ(service.curriculum_level(), 2);
+}
+
 // The replay server's flow control answers kTimeout while it has no room:
 // the sequence is offered again, never dropped.
 TEST_F(ActorServiceTest, OffersASequenceAgainWhileFlowControlHoldsItBack) {

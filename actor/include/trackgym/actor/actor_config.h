@@ -32,6 +32,9 @@ struct ActorConfig {
   double status_period_s = 1.0;
   uint64_t seed = 1;                // actor i seeds its episodes from seed and i
   int zstd_level = 1;               // experience frames on the wire
+  // Above curriculum level 0, this share of episodes is played at an easier
+  // level, uniformly from those below the current one (episode_level.h).
+  double lower_level_share = 0.0;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("sequence_length", &sequence_length);
@@ -48,6 +51,7 @@ struct ActorConfig {
     a->Visit("status_period_s", &status_period_s);
     a->Visit("seed", &seed);
     a->Visit("zstd_level", &zstd_level);
+    a->Visit("lower_level_share", &lower_level_share);
   }
   void Validate() const;
 
