@@ -52,21 +52,30 @@ stages:
   # as configs/complex.yaml's does: with one, the target is invisible in
   # almost every first frame beyond 15 m (docs/simulator.md).
   #
+  # Half of a transferred stage's episodes above level 0 rehearse an easier
+  # level (actor.lower_level_share): trained on the new level alone, the
+  # policy lost the levels it had learned before it learned the new one
+  # (95% -> 20% at level 0 over this stage; docs/table1.md, v4).
+  #
   # A transferred stage samples only once its table holds 2,000 sequences
   # (~150 basic episodes), not 200: trained on the first 200 sequences of a
   # new table, the 94% basic policy fell to 48% within 1,000 updates on the
   # basic task itself, and to 90% with 2,000 (docs/table1.md, session 28).
+  # It also goes on at the learning rate the basic stage ended with (5e-5):
+  # with both, the policy kept 94% over those 1,000 updates (session 29).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
           training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
           env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30, env.camera.supersampling=4,
-          replay.table.min_size_to_sample=2000]
+          replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5, learner.learning_rate=5e-5,
+          learner.learning_rate_final=5e-5]
     init_from: basic
     max_episodes: 5000
   - name: complex
     config: ../configs/complex.yaml
-    set: [replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000]
+    set: [replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5,
+          learner.learning_rate=5e-5, learner.learning_rate_final=5e-5]
     init_from: basic_wide
     max_episodes: 4500
     marks: [3500, 4000, 4500]

@@ -184,6 +184,7 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(spec.stages[2].init_from, "basic_wide");
   EXPECT_EQ(basic.env.camera.supersampling, 1);
   EXPECT_FALSE(basic.training.curriculum.enabled);
+  EXPECT_EQ(basic.actor.lower_level_share, 0.0);
   // basic_wide: the complex curriculum's geometry and camera in the basic scene.
   EXPECT_EQ(wide.env.scene.kind, "basic");
   EXPECT_TRUE(wide.training.curriculum.enabled);
@@ -195,6 +196,9 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(complex.env.camera.supersampling, 4);
   for (const run::RunConfig* transferred : {&wide, &complex}) {
     EXPECT_EQ(transferred->replay.table.min_size_to_sample, 2000);
+    EXPECT_EQ(transferred->actor.lower_level_share, 0.5);
+    EXPECT_EQ(transferred->learner.learning_rate, basic.learner.learning_rate_final);
+    EXPECT_EQ(transferred->learner.learning_rate_final, basic.learner.learning_rate_final);
     EXPECT_FALSE(transferred->training.init_from.empty());
   }
   EXPECT_EQ(complex.replay.table.samples_per_insert, 8);
