@@ -40,8 +40,8 @@ struct LearningConfig {
   // above over the first N updates; 0: none. A fresh Adam moves every weight
   // by about the learning rate from its first update on, whatever the
   // gradient's size: a warm-up is the usual guard when fine-tuning. No preset
-  // uses it: what unlearned Table I's transferred policy was a new replay
-  // table, not the learning rate (docs/table1.md, v4).
+  // uses it: on a transferred policy, 1,000 warm-up updates kept less of it
+  // (69%) than none (90%), and a constant 5e-5 the most (94%; docs/table1.md).
   int64_t learning_rate_warmup_updates = 0;
   double adam_epsilon = 1e-3;
   double max_grad_norm = 40.0;
