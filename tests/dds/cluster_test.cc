@@ -130,9 +130,13 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   const std::string domain = "--set transport.domain_id=" + std::to_string(domains::kCluster);
   const auto shm_before = launcher::FastDdsShmFiles();
 
-  // Over shared memory, so that a killed actor's segments are there to clean up.
+  // Over the default transport (UDP loopback). Over shared memory a restarted
+  // actor may never hear from the others: Fast DDS 2.9.1 marks the dead
+  // one's port "not ok" for good (docs/transport.md), and this test failed
+  // that way once in CI. The janitor that clears a killed process's segments
+  // is tested on its own (ShmJanitorTest).
   auto train = Launch("train --config " + config + " " + domain +
-                          " --set transport.shared_memory=true --actors 2 --duration 240s --run-dir " + run,
+                          " --actors 2 --duration 240s --run-dir " + run,
                       tmp.path() + "/train.out");
   const std::string run_id = RunIdOf(run);
   ASSERT_EQ(run_id.size(), 16u) << "a fresh run id in config.yaml";
