@@ -63,13 +63,17 @@ stages:
   # basic task itself, and to 90% with 2,000 (docs/table1.md, session 28).
   # It also goes on at the learning rate the basic stage ended with (5e-5):
   # with both, the policy kept 94% over those 1,000 updates (session 29).
+  #
+  # Its episodes get the complex preset's 150 steps, not the basic one's
+  # 100: at level 3, 94 of 100 episodes of the v5 pilot ended at the limit,
+  # and its interceptions took 70 steps (docs/table1.md, v5).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
           training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
           env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30, env.camera.supersampling=4,
           replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5, learner.learning_rate=5e-5,
-          learner.learning_rate_final=5e-5]
+          learner.learning_rate_final=5e-5, env.max_steps=150]
     init_from: basic
     max_episodes: 5000
   - name: complex

@@ -194,6 +194,8 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(wide.env.curriculum.bearing_step_deg, complex.env.curriculum.bearing_step_deg);
   EXPECT_EQ(wide.env.camera.supersampling, 4);
   EXPECT_EQ(complex.env.camera.supersampling, 4);
+  EXPECT_EQ(basic.env.max_steps, 100);
+  EXPECT_EQ(wide.env.max_steps, complex.env.max_steps);
   for (const run::RunConfig* transferred : {&wide, &complex}) {
     EXPECT_EQ(transferred->replay.table.min_size_to_sample, 2000);
     EXPECT_EQ(transferred->actor.lower_level_share, 0.5);
