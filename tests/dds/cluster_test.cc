@@ -653,7 +653,9 @@ TEST_F(ClusterTest, ASecureRunTrainsWhileOutsidersReachNothingAndActorsCannotPub
   insider.shared_memory = false;
   auto actor = std::make_shared<DdsParticipant>(insider, "rogue-actor", SecurityRole::kActor);
   TopicWriter<msg::Sequence> experience(actor, topics::kExperience);  // what an actor may do
-  EXPECT_TRUE(experience.WaitForReaders(1, 30s).ok()) << "the replay server reads authenticated actors";
+  // Authentication, then secure discovery: the whole test takes 12 s on a quiet machine, but once in a
+  // loaded CI this match took more than 30 s.
+  EXPECT_TRUE(experience.WaitForReaders(1, 90s).ok()) << "the replay server reads authenticated actors";
   ExpectLogContaining("trackgym/weights topic not found in allow rule");  // Fast DDS says why it refused
   ExpectLogContaining("Problem creating associated Writer");
   EXPECT_THROW(TopicWriter<msg::Weights>(actor, topics::kWeights), std::runtime_error);
