@@ -16,7 +16,7 @@ build="${TRACKGYM_BUILD_DIR:-$root/build}"
 config="${1:-$root/configs/basic.yaml}"
 rounds="${2:-5}"
 episodes="${3:-150}"
-domain=205
+domain=25  # its ports (7400 + 250·domain) stay below the ephemeral range: docs/transport.md
 out="$(mktemp -d)"
 replay=
 trap '[[ -n "$replay" ]] && kill "$replay" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$out"' EXIT

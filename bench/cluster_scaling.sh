@@ -17,7 +17,7 @@ printf "%-7s %12s %10s %16s %10s %14s\n" actors env_steps/s updates/s trained_st
 for n in "${counts[@]}"; do
   run="$out/actors-$n"
   "$build/launcher/trackgym" train --config "$config" --actors "$n" --duration "${seconds}s" \
-    --run-dir "$run" --set transport.domain_id=$((200 + n)) > "$run.out" 2>&1
+    --run-dir "$run" --set transport.domain_id=$((20 + n)) > "$run.out" 2>&1
   python3 - "$run" "$seconds" "$n" <<'PY'
 import json, re, sys
 run, seconds, n = sys.argv[1], float(sys.argv[2]), int(sys.argv[3])

@@ -11,7 +11,7 @@ import trackgym
 from conftest import SOURCE_DIR
 
 TRACKGYM = os.environ.get("TRACKGYM_BIN", os.path.join(SOURCE_DIR, "build", "launcher", "trackgym"))
-DOMAIN = 193  # tests/support/test_domains.h: kPythonPolicy
+DOMAIN = 93  # tests/support/test_domains.h: kPythonPolicy
 
 
 @pytest.fixture(scope="module")

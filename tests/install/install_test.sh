@@ -34,8 +34,8 @@ out="$("$work/consumer/act_policy")"
 [[ "$out" =~ ^acted\ [0-9]+\ steps:\ (intercepted|collision|geofence|return_cutoff|time_limit) ]] || fail "the policy consumer's episode ended '$out'"
 echo "policy consumer: $out"
 # Services of the user's own process: a replay server and an actor over DDS
-# (domains 195 and 196 are this test's: tests/support/test_domains.h).
-out="$("$work/consumer/serve_and_act" "$prefix/share/trackgym/configs/basic.yaml" 196 2 2> "$work/serve.log")" \
+# (domains 95 and 96 are this test's: tests/support/test_domains.h).
+out="$("$work/consumer/serve_and_act" "$prefix/share/trackgym/configs/basic.yaml" 96 2 2> "$work/serve.log")" \
   || { tail -20 "$work/serve.log"; fail "the services consumer failed: '$out'"; }
 out="${out##*$'\n'}"  # its last line; the services log above it
 [[ "$out" =~ ^replay\ holds\ [1-9][0-9]*\ sequences\ .*from\ 2\ episodes$ ]] || fail "the services consumer: '$out'"
@@ -57,7 +57,7 @@ grep -q "no_such_preset" "$work/bad.log" || fail "the error does not name the pr
 # found from the prefix); its final learner checkpoint acts in the consumer
 # through TrackGym::policy_loader.
 "$prefix/bin/trackgym" train --config short --actors 1 --duration 20s --run-dir "$work/elsewhere/run" \
-  --set transport.domain_id=195 \
+  --set transport.domain_id=95 \
   > "$work/train.log" 2>&1 || { tail -20 "$work/train.log"; fail "trackgym train from outside the tree"; }
 checkpoint="$(ls -d "$work/elsewhere/run/checkpoints/checkpoint-"* 2>/dev/null | sort -V | tail -1)"
 [[ -n "$checkpoint" ]] || { tail -20 "$work/train.log"; fail "the installed cluster wrote no learner checkpoint"; }
