@@ -17,6 +17,9 @@ as a reference, and sorts every episode by how it went:
   near, in view        the same, with the target in view (a crash or the limit
                        came first).
 
+--task CONFIG plays the env of another run config (with the same camera),
+so that two runs whose curricula differ compare on one task.
+
 "In view" is geometric (bearing and elevation inside the field of view); it
 ignores occlusion. Prints one row per group (episodes, mean steps, mean
 closest distance, mean altitude gap at the closest approach) and, with
@@ -24,6 +27,7 @@ closest distance, mean altitude gap at the closest approach) and, with
 
   PYTHONPATH=build/python bench/failure_modes.py runs/x/basic_wide --level 3 [--max-steps 150]
   PYTHONPATH=build/python bench/failure_modes.py runs/x/basic_wide --level 3 --scripted
+  PYTHONPATH=build/python bench/failure_modes.py runs/y/basic_wide --level 1 --task runs/x/basic_wide/config.yaml
 Needs numpy and PyYAML.
 """
 import argparse
@@ -100,13 +104,15 @@ def main():
     parser.add_argument("--seed", type=int, default=1000000, help="first episode seed (trackgym eval's)")
     parser.add_argument("--max-steps", type=int, help="episode step limit (default: the run's env.max_steps)")
     parser.add_argument("--near", type=float, default=5.0, help="metres that count as near the target")
+    parser.add_argument("--task", type=Path, help="play the task (env) of this run config instead of the run's own")
     parser.add_argument("--scripted", action="store_true", help="play the scripted pursuit instead")
     parser.add_argument("--episodes-table", action="store_true", help="also print one row per episode")
     args = parser.parse_args()
     config = run_config(args.checkpoint.resolve())
-    half_fov = camera_half_fov_deg(config)
+    task = args.task or config
+    half_fov = camera_half_fov_deg(task)
     overrides = {"env.max_steps": args.max_steps} if args.max_steps else None
-    env = trackgym.DroneEnv(config=str(config), overrides=overrides)
+    env = trackgym.DroneEnv(config=str(task), overrides=overrides)
     policy = None if args.scripted else trackgym.Policy.load(str(args.checkpoint), config=str(config))
 
     groups = defaultdict(list)
