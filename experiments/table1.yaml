@@ -73,7 +73,9 @@ stages:
   # ±1 m never asked the policy to climb or descend, and after 5,000
   # episodes of v6's ±1 m + 1 m per level, 26–46% of episodes at every
   # level ended circling ~3 m from a target above or below the frame
-  # (docs/table1.md, v6).
+  # (docs/table1.md, v6). Its pilot had fewer such episodes but as many
+  # failures (they circled with the target beside the frame instead), and
+  # level 3 no better than v6 at 3,947 episodes (docs/table1.md, v7).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
