@@ -75,7 +75,7 @@ stages:
   # level ended circling ~3 m from a target above or below the frame
   # (docs/table1.md, v6). Its pilot had fewer such episodes but as many
   # failures (they circled with the target beside the frame instead), and
-  # level 3 no better than v6 at 3,947 episodes (docs/table1.md, v7).
+  # 3% at level 3 after 5,000 episodes where v6 had 17% (docs/table1.md, v7).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
