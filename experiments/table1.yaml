@@ -68,22 +68,19 @@ stages:
   # 100: at level 3, 94 of 100 episodes of the v5 pilot ended at the limit,
   # and its interceptions took 70 steps (docs/table1.md, v5).
   #
-  # Its target starts ±2.5 m above or below the agent at level 0, and
-  # 0.5 m more per level, up to complex level 3's ±4 m: the basic task's
-  # ±1 m never asked the policy to climb or descend, and after 5,000
-  # episodes of v6's ±1 m + 1 m per level, 26–46% of episodes at every
-  # level ended circling ~3 m from a target above or below the frame
-  # (docs/table1.md, v6). Its pilot had fewer such episodes but as many
-  # failures (they circled with the target beside the frame instead), and
-  # 3% at level 3 after 5,000 episodes where v6 had 17% (docs/table1.md, v7).
+  # Its target keeps the basic task's altitude: ±1 m at level 0, and 1 m
+  # more per level, up to complex level 3's ±4 m. Starting it at ±2.5 m
+  # (v7) left fewer episodes circling a target above or below the frame but
+  # as many failures (they circled with the target beside the frame
+  # instead), and 3% at level 3 after 5,000 episodes where v6 had 17%
+  # (docs/table1.md, v7).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
           training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
           env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30, env.camera.supersampling=4,
           replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5, learner.learning_rate=5e-5,
-          learner.learning_rate_final=5e-5, env.max_steps=150, env.curriculum.altitude_offset=2.5,
-          env.curriculum.altitude_step=0.5]
+          learner.learning_rate_final=5e-5, env.max_steps=150]
     init_from: basic
     max_episodes: 5000
   - name: complex

@@ -196,8 +196,9 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(complex.env.camera.supersampling, 4);
   EXPECT_EQ(basic.env.max_steps, 100);
   EXPECT_EQ(wide.env.max_steps, complex.env.max_steps);
-  // basic_wide asks for altitude from level 0 on, and ends at complex level 3's spread.
-  EXPECT_GT(wide.env.curriculum.altitude_offset, 2 * basic.env.curriculum.altitude_offset);
+  // basic_wide keeps the basic task's altitude at level 0 (v7's larger start did worse), and ends at
+  // complex level 3's spread.
+  EXPECT_EQ(wide.env.curriculum.altitude_offset, basic.env.curriculum.altitude_offset);
   EXPECT_EQ(wide.env.curriculum.altitude_offset + 3 * wide.env.curriculum.altitude_step,
             complex.env.curriculum.altitude_offset + 3 * complex.env.curriculum.altitude_step);
   for (const run::RunConfig* transferred : {&wide, &complex}) {
