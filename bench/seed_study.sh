@@ -6,9 +6,10 @@
 # in the second half of the run, updates/s and env steps/s; the median and
 # spread of the minutes; and every seed's curve of greedy evaluations.
 #
-# Resumable: a seed whose run and evaluations finished is skipped; an
-# interrupted one starts again from scratch (a run against the clock cannot
-# be continued fairly). Needs a quiet machine: it measures against the clock.
+# The report covers every finished seed in DIR. Resumable: a seed whose run
+# and evaluations finished is skipped; an interrupted one starts again from
+# scratch (a run against the clock cannot be continued fairly). Needs a
+# quiet machine: it measures against the clock.
 # Leading `--set KEY=VALUE` options go to every `trackgym train` (an A/B of a
 # setting on the same seeds); they are recorded in DIR/overrides.txt, and a
 # DIR already studied with other overrides is refused.
@@ -53,9 +54,12 @@ for s in "${seeds[@]}"; do
   "$build/launcher/trackgym" eval --checkpoint "$run" --episodes 100 > "$run/final_eval.txt.tmp"
   mv "$run/final_eval.txt.tmp" "$run/final_eval.txt"
 done
-python3 - "$dir" "${seeds[@]}" <<'PY'
-import csv, re, statistics, sys
-d, seeds = sys.argv[1], sys.argv[2:]
+python3 - "$dir" <<'PY'
+import csv, glob, os, re, statistics, sys
+d = sys.argv[1]
+# Every finished seed in DIR, not only this invocation's: an A/B spread over sessions keeps all its rows.
+seeds = sorted((r[len(f"{d}/seed-"):] for r in glob.glob(f"{d}/seed-*")
+                if os.path.isdir(r) and os.path.exists(f"{r}/final_eval.txt")), key=int)
 def success(path):
     m = re.search(r"^\| \w+ \| ([\d.]+) \| ([\d\-]+) \| ([\-\d.]+) \|", open(path).read(), re.M)
     return float(m.group(1)), m.group(2), float(m.group(3))
