@@ -41,16 +41,25 @@ stages:
   - name: basic
     config: ../configs/basic.yaml
     max_episodes: 15000
-  # The complex task's geometry in the open basic scene: the curriculum of
-  # configs/complex.yaml (each level 5 m farther and 30° wider, up to 21–30 m
-  # and 135° off the heading at level 3, so outside the field of view at the
-  # start) over the hovering target, without obstacles. The basic stage never
-  # shows these targets: its 94% policy scored 6% at complex level 3 even
-  # with no obstacles, which the scripted pursuit solves 100% of the time
-  # (docs/table1.md, v3). This way the complex stage has only obstacles and
-  # a moving target left to learn. Its camera renders 4×4 samples per pixel,
-  # as configs/complex.yaml's does: with one, the target is invisible in
-  # almost every first frame beyond 15 m (docs/simulator.md).
+  # The complex task's geometry in the open basic scene: the target starts
+  # 6-15 m away within 45° of the heading and ±1 m of the agent's altitude,
+  # as in the basic stage, and each level adds 2.5 m, 15° and 0.5 m, up to
+  # complex level 3's 21-30 m, 135° (outside the field of view at the start)
+  # and ±4 m at level 6, over the hovering target, without obstacles. The
+  # basic stage never shows these targets: its 94% policy scored 6% at
+  # complex level 3 even with no obstacles, which the scripted pursuit solves
+  # 100% of the time (docs/table1.md, v3). This way the complex stage has
+  # only obstacles and a moving target left to learn. Its camera renders 4×4
+  # samples per pixel, as configs/complex.yaml's does: with one, the target
+  # is invisible in almost every first frame beyond 15 m (docs/simulator.md).
+  #
+  # The level rises once 40% of the last 200 episodes at it (both actors)
+  # intercepted, and at the latest every 1,250 episodes. Raised every 1,000
+  # episodes by 5 m and 30° (v3-v7), no level above 0 was learned: the
+  # ε = 0.026 actor's success at level 1 stayed at 28-43% per 1,000 updates
+  # in v5, and at level 3 at 8-24% in v6 (docs/table1.md). Each level got
+  # ~2,200 updates, where a basic run needs ~14,000 from scratch to first
+  # score 60% at level 0 (docs/results.md, seed study).
   #
   # Half of a transferred stage's episodes above level 0 rehearse an easier
   # level (actor.lower_level_share): trained on the new level alone, the
@@ -61,28 +70,27 @@ stages:
   # (~150 basic episodes), not 200: trained on the first 200 sequences of a
   # new table, the 94% basic policy fell to 48% within 1,000 updates on the
   # basic task itself, and to 90% with 2,000 (docs/table1.md, session 28).
-  # It also goes on at the learning rate the basic stage ended with (5e-5):
-  # with both, the policy kept 94% over those 1,000 updates (session 29).
+  # The complex stage goes on at the learning rate the basic stage ended
+  # with (5e-5): with both, the policy kept 94% over those 1,000 updates
+  # (session 29). basic_wide learns at 1e-4: at 5e-5 with rehearsal (v5-v6)
+  # it kept level 0 but learned no new level, and v4's loss of level 0 came
+  # at the basic schedule's 2.5e-4 without rehearsal.
   #
   # Its episodes get the complex preset's 150 steps, not the basic one's
   # 100: at level 3, 94 of 100 episodes of the v5 pilot ended at the limit,
-  # and its interceptions took 70 steps (docs/table1.md, v5).
-  #
-  # Its target keeps the basic task's altitude: ±1 m at level 0, and 1 m
-  # more per level, up to complex level 3's ±4 m. Starting it at ±2.5 m
-  # (v7) left fewer episodes circling a target above or below the frame but
-  # as many failures (they circled with the target beside the frame
-  # instead), and 3% at level 3 after 5,000 episodes where v6 had 17%
-  # (docs/table1.md, v7).
+  # and its interceptions took 70 steps (docs/table1.md, v5). Starting the
+  # target at ±2.5 m (v7) instead of ±1 m scored 3% at level 3 where v6 had
+  # 17% (docs/table1.md, v7).
   - name: basic_wide
     config: ../configs/basic.yaml
-    set: [training.curriculum.enabled=true, "training.curriculum.raise_by_episodes=[1000, 2000, 3000]",
-          training.evaluation.level=3, env.curriculum.max_level=3, env.curriculum.min_distance_step=5,
-          env.curriculum.distance_step=5, env.curriculum.bearing_step_deg=30, env.camera.supersampling=4,
-          replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5, learner.learning_rate=5e-5,
-          learner.learning_rate_final=5e-5, env.max_steps=150]
+    set: [training.curriculum.enabled=true, training.curriculum.success_threshold=0.4, training.curriculum.window=200,
+          "training.curriculum.raise_by_episodes=[1250, 2500, 3750, 5000, 6250, 7500]", training.evaluation.level=6,
+          env.curriculum.max_level=6, env.curriculum.min_distance_step=2.5, env.curriculum.distance_step=2.5,
+          env.curriculum.bearing_step_deg=15, env.curriculum.altitude_step=0.5, env.camera.supersampling=4,
+          replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5, learner.learning_rate=1e-4,
+          learner.learning_rate_final=1e-4, env.max_steps=150]
     init_from: basic
-    max_episodes: 5000
+    max_episodes: 9000
   - name: complex
     config: ../configs/complex.yaml
     set: [replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5,

@@ -185,29 +185,46 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(basic.env.camera.supersampling, 1);
   EXPECT_FALSE(basic.training.curriculum.enabled);
   EXPECT_EQ(basic.actor.lower_level_share, 0.0);
-  // basic_wide: the complex curriculum's geometry and camera in the basic scene.
+  // basic_wide: from the basic task's geometry, in finer levels than the complex curriculum's, to complex
+  // level 3's, in the basic scene with the complex camera; judged on that last level.
   EXPECT_EQ(wide.env.scene.kind, "basic");
   EXPECT_TRUE(wide.training.curriculum.enabled);
-  EXPECT_EQ(wide.env.curriculum.max_level, complex.env.curriculum.max_level);
-  EXPECT_EQ(wide.env.curriculum.max_distance + 3 * wide.env.curriculum.distance_step,
-            complex.env.curriculum.max_distance + 3 * complex.env.curriculum.distance_step);
-  EXPECT_EQ(wide.env.curriculum.bearing_step_deg, complex.env.curriculum.bearing_step_deg);
+  const sim::CurriculumConfig& from = basic.env.curriculum;
+  const sim::CurriculumConfig& to = wide.env.curriculum;
+  const sim::CurriculumConfig& hardest = complex.env.curriculum;
+  EXPECT_EQ(to.max_level, 6);
+  EXPECT_EQ(wide.training.evaluation.level, to.max_level);
+  EXPECT_EQ(wide.training.curriculum.raise_by_episodes.size(), static_cast<size_t>(to.max_level));
+  EXPECT_LT(wide.training.curriculum.raise_by_episodes.back(), spec.stages[1].max_episodes);
+  const auto at_top = [](const sim::CurriculumConfig& c, double start, double step) {
+    return start + c.max_level * step;
+  };
+  EXPECT_EQ(to.min_distance, from.min_distance);
+  EXPECT_EQ(to.max_distance, from.max_distance);
+  EXPECT_EQ(to.bearing_deg, from.bearing_deg);
+  EXPECT_EQ(to.altitude_offset, from.altitude_offset);  // v7's larger start did worse
+  EXPECT_EQ(at_top(to, to.min_distance, to.min_distance_step),
+            at_top(hardest, hardest.min_distance, hardest.min_distance_step));
+  EXPECT_EQ(at_top(to, to.max_distance, to.distance_step), at_top(hardest, hardest.max_distance, hardest.distance_step));
+  EXPECT_EQ(at_top(to, to.bearing_deg, to.bearing_step_deg),
+            at_top(hardest, hardest.bearing_deg, hardest.bearing_step_deg));
+  EXPECT_EQ(at_top(to, to.altitude_offset, to.altitude_step),
+            at_top(hardest, hardest.altitude_offset, hardest.altitude_step));
   EXPECT_EQ(wide.env.camera.supersampling, 4);
   EXPECT_EQ(complex.env.camera.supersampling, 4);
   EXPECT_EQ(basic.env.max_steps, 100);
   EXPECT_EQ(wide.env.max_steps, complex.env.max_steps);
-  // basic_wide keeps the basic task's altitude at level 0 (v7's larger start did worse), and ends at
-  // complex level 3's spread.
-  EXPECT_EQ(wide.env.curriculum.altitude_offset, basic.env.curriculum.altitude_offset);
-  EXPECT_EQ(wide.env.curriculum.altitude_offset + 3 * wide.env.curriculum.altitude_step,
-            complex.env.curriculum.altitude_offset + 3 * complex.env.curriculum.altitude_step);
   for (const run::RunConfig* transferred : {&wide, &complex}) {
     EXPECT_EQ(transferred->replay.table.min_size_to_sample, 2000);
     EXPECT_EQ(transferred->actor.lower_level_share, 0.5);
-    EXPECT_EQ(transferred->learner.learning_rate, basic.learner.learning_rate_final);
-    EXPECT_EQ(transferred->learner.learning_rate_final, basic.learner.learning_rate_final);
     EXPECT_FALSE(transferred->training.init_from.empty());
   }
+  // basic_wide learns its new levels at twice the rate the basic stage ended with; the complex stage goes on
+  // at that one.
+  EXPECT_EQ(wide.learner.learning_rate, 2 * basic.learner.learning_rate_final);
+  EXPECT_EQ(wide.learner.learning_rate_final, wide.learner.learning_rate);
+  EXPECT_EQ(complex.learner.learning_rate, basic.learner.learning_rate_final);
+  EXPECT_EQ(complex.learner.learning_rate_final, basic.learner.learning_rate_final);
   EXPECT_EQ(complex.replay.table.samples_per_insert, 8);
 }
 
