@@ -20,6 +20,10 @@ as a reference, and sorts every episode by how it went:
 --task CONFIG plays the env of another run config (with the same camera),
 so that two runs whose curricula differ compare on one task.
 
+--actions also prints which actions the policy takes within --near m of the
+target, by where the target is: above the frame, below it, or in its rows
+(whether a policy climbs toward a target it can no longer see).
+
 "In view" is geometric (bearing and elevation inside the field of view); it
 ignores occlusion. Prints one row per group (episodes, mean steps, mean
 closest distance, mean altitude gap at the closest approach) and, with
@@ -62,8 +66,21 @@ def target_direction_deg(info):
     return info["heading_deg"], math.degrees(math.atan2(gap, horizontal))
 
 
-def play(env, policy, seed, level, half_fov):
-    """(final info, whether the target was ever in view, the info at the closest approach)."""
+ACTION_NAMES = ["up", "down", "yaw right", "yaw left", "forward", "backward"]
+
+
+def vertical_place(elevation, half_fov):
+    if elevation > half_fov[1]:
+        return "above the frame"
+    if elevation < -half_fov[1]:
+        return "below the frame"
+    return "in the frame's rows"
+
+
+def play(env, policy, seed, level, half_fov, near, actions_near):
+    """(final info, whether the target was ever in view, the info at the closest approach).
+
+    Counts every action taken within `near` m of the target in actions_near[vertical place][action]."""
     obs, info = env.reset(seed=seed, options={"curriculum_level": level})
     state, seen, closest = None, False, None
     while True:
@@ -77,6 +94,8 @@ def play(env, policy, seed, level, half_fov):
             action = env.scripted_action()
         else:
             action, state = policy.act(obs, state)
+        if info["distance"] <= near:
+            actions_near[vertical_place(elevation, half_fov)][action] += 1
         obs, _, terminated, truncated, info = env.step(action)
         if (terminated or truncated) and info["termination"] == "none":
             raise SystemExit("failure_modes: an episode ended without a termination reason")
@@ -107,6 +126,8 @@ def main():
     parser.add_argument("--task", type=Path, help="play the task (env) of this run config instead of the run's own")
     parser.add_argument("--scripted", action="store_true", help="play the scripted pursuit instead")
     parser.add_argument("--episodes-table", action="store_true", help="also print one row per episode")
+    parser.add_argument("--actions", action="store_true",
+                        help="also print the actions taken near the target, by where the target is")
     args = parser.parse_args()
     config = run_config(args.checkpoint.resolve())
     task = args.task or config
@@ -117,8 +138,9 @@ def main():
 
     groups = defaultdict(list)
     rows = []
+    actions_near = defaultdict(lambda: [0] * len(ACTION_NAMES))
     for episode in range(args.episodes):
-        final, seen, closest = play(env, policy, args.seed + episode, args.level, half_fov)
+        final, seen, closest = play(env, policy, args.seed + episode, args.level, half_fov, args.near, actions_near)
         group = mode(final, seen, closest, args.near, half_fov)
         groups[group].append((final, closest))
         rows.append((args.seed + episode, group, final, closest))
@@ -138,6 +160,16 @@ def main():
         closest = sum(c["distance"] for _, c in episodes) / n
         gap = sum(abs(c["altitude_gap"]) for _, c in episodes) / n
         print(f"| {group} | {n} | {100 * n / args.episodes:.0f} | {steps:.0f} | {closest:.1f} | {gap:.1f} |")
+    if args.actions:
+        print(f"\nactions within {args.near:g} m of the target (% of the steps there)")
+        print("| target | steps | " + " | ".join(ACTION_NAMES) + " |")
+        print("| --- | --- |" + " --- |" * len(ACTION_NAMES))
+        for place in ["above the frame", "in the frame's rows", "below the frame"]:
+            counts = actions_near.get(place)
+            if not counts:
+                continue
+            total = sum(counts)
+            print(f"| {place} | {total} | " + " | ".join(f"{100 * c / total:.0f}" for c in counts) + " |")
     if args.episodes_table:
         print("\n| seed | how it went | ended by | steps | closest, m | bearing there | elevation there |")
         print("| --- | --- | --- | --- | --- | --- | --- |")
