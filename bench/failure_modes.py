@@ -66,9 +66,6 @@ def target_direction_deg(info):
     return info["heading_deg"], math.degrees(math.atan2(gap, horizontal))
 
 
-ACTION_NAMES = ["up", "down", "yaw right", "yaw left", "forward", "backward"]
-
-
 def vertical_place(elevation, half_fov):
     if elevation > half_fov[1]:
         return "above the frame"
@@ -138,7 +135,7 @@ def main():
 
     groups = defaultdict(list)
     rows = []
-    actions_near = defaultdict(lambda: [0] * len(ACTION_NAMES))
+    actions_near = defaultdict(lambda: [0] * len(trackgym.ACTION_NAMES))
     for episode in range(args.episodes):
         final, seen, closest = play(env, policy, args.seed + episode, args.level, half_fov, args.near, actions_near)
         group = mode(final, seen, closest, args.near, half_fov)
@@ -162,8 +159,8 @@ def main():
         print(f"| {group} | {n} | {100 * n / args.episodes:.0f} | {steps:.0f} | {closest:.1f} | {gap:.1f} |")
     if args.actions:
         print(f"\nactions within {args.near:g} m of the target (% of the steps there)")
-        print("| target | steps | " + " | ".join(ACTION_NAMES) + " |")
-        print("| --- | --- |" + " --- |" * len(ACTION_NAMES))
+        print("| target | steps | " + " | ".join(trackgym.ACTION_NAMES) + " |")
+        print("| --- | --- |" + " --- |" * len(trackgym.ACTION_NAMES))
         for place in ["above the frame", "in the frame's rows", "below the frame"]:
             counts = actions_near.get(place)
             if not counts:
