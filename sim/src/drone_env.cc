@@ -74,7 +74,9 @@ Observation DroneEnv::ResetImpl(uint64_t seed, const Scene* scene) {
   step_ = 0;
   return_ = 0;
   done_ = false;
-  distance_ = Measure().distance;
+  const StepInfo start_info = Measure();
+  distance_ = start_info.distance;
+  altitude_gap_ = std::abs(start_info.altitude_gap);
   return Observe();
 }
 
@@ -148,7 +150,9 @@ StepResult DroneEnv::Step(int action) {
     if (r.clip_shaping_at_zero) result.reward = std::min(result.reward, 0.0);
   }
   result.reward += r.progress_reward * (distance_ - result.info.distance);
+  result.reward += r.altitude_progress_reward * (altitude_gap_ - std::abs(result.info.altitude_gap));
   distance_ = result.info.distance;
+  altitude_gap_ = std::abs(result.info.altitude_gap);
   return_ += result.reward;
   if (!result.terminated) {
     if (return_ <= r.return_cutoff) {

@@ -127,6 +127,8 @@ void RewardConfig::Validate() const {
               "must be in (0, 1]");
   ConfigCheck(progress_reward >= 0 && progress_reward <= 100, "progress_reward", Str(progress_reward),
               "must be in [0, 100]");
+  ConfigCheck(altitude_progress_reward >= 0 && altitude_progress_reward <= 100, "altitude_progress_reward",
+              Str(altitude_progress_reward), "must be in [0, 100]");
 }
 
 void GeofenceConfig::Validate() const {

@@ -133,6 +133,53 @@ TEST_F(EnvTest, ProgressRewardPaysForEachMetreOfApproachOnEveryStep) {
       << "flying away is paid for";
 }
 
+TEST_F(EnvTest, AltitudeProgressRewardPaysForEachMetreTheAltitudeGapShrank) {
+  EnvConfig config;
+  config.reward.shaping_scale = 0.1;
+  config.reward.progress_reward = 1.0;
+  config.reward.altitude_progress_reward = 2.0;
+  config.curriculum.min_distance = 20;  // out of reach while climbing
+  config.curriculum.max_distance = 25;
+  config.curriculum.altitude_offset = 4;
+  DroneEnv env(config);
+  const auto reward = MakeRewardFunction(config.reward);
+  int episodes_with_a_gap = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    env.Reset(seed, Scene{});
+    const StepInfo start = env.Measure();
+    if (std::abs(start.altitude_gap) < 2.5) continue;  // the climb must not cross the target
+    ++episodes_with_a_gap;
+    const Action toward = start.altitude_gap > 0 ? Action::kUp : Action::kDown;
+    double previous_distance = start.distance;
+    double previous_gap = std::abs(start.altitude_gap);
+    double altitude_sum = 0;
+    for (int t = 0; t < 4; ++t) {
+      const StepResult r = env.Step(static_cast<int>(toward));
+      ASSERT_FALSE(r.terminated || r.truncated);
+      const double gap = std::abs(r.info.altitude_gap);
+      const double altitude_progress = 2.0 * (previous_gap - gap);
+      const double base = 0.1 * reward->Compute({r.info.distance, r.info.heading_deg,
+                                                 r.info.altitude_gap}).total();
+      EXPECT_NEAR(r.reward, base + (previous_distance - r.info.distance) + altitude_progress, 1e-12)
+          << "seed " << seed << " step " << r.info.step;
+      EXPECT_GT(altitude_progress, 0) << "climbing toward the target is paid for";
+      altitude_sum += altitude_progress;
+      previous_distance = r.info.distance;
+      previous_gap = gap;
+    }
+    EXPECT_NEAR(altitude_sum, 2.0 * (std::abs(start.altitude_gap) - previous_gap), 1e-9) << "telescopes";
+    EXPECT_GT(altitude_sum, 2.0 * 4 * 0.5 * config.actions.vertical_speed * config.actions.control_period_s)
+        << "a climb is paid about 1 per step, like flying forward with progress_reward 1";
+
+    env.Reset(seed, Scene{});
+    const StepResult away = env.Step(static_cast<int>(toward == Action::kUp ? Action::kDown : Action::kUp));
+    EXPECT_LT(away.reward, 0.1 * reward->Compute({away.info.distance, away.info.heading_deg,
+                                                   away.info.altitude_gap}).total())
+        << "climbing away from the target costs";
+  }
+  EXPECT_GE(episodes_with_a_gap, 2) << "the seeds give targets above or below the start";
+}
+
 TEST_F(EnvTest, ForwardActionMovesAboutSpeedTimesPeriod) {
   EnvConfig config;
   config.curriculum.min_distance = 30;  // keep the target out of reach

@@ -98,6 +98,7 @@ class DroneEnv {
   int step_ = 0;
   double return_ = 0;
   double distance_ = 0;  // to the target after the last Reset or Step, for progress_reward
+  double altitude_gap_ = 0;  // |altitude gap| then, for altitude_progress_reward
   bool done_ = true;
 };
 

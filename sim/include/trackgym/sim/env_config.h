@@ -197,6 +197,14 @@ struct RewardConfig {
   // towards the target) that pays for nothing but approaching and tells the
   // agent early which way the target is. 0 = the paper.
   double progress_reward = 0.0;
+  // Reward per metre the altitude gap |z_target − z_agent| shrank during the
+  // step, on every step: potential-based too (Φ = −|Δz|), so it sums to
+  // altitude_progress_reward · (|Δz_start| − |Δz_end|). The distance term pays
+  // little for a climb (climbing 0.5 m with the target 10 m ahead and 3 m
+  // above shortens the distance by 0.13 m, flying forward by 0.95 m), so a
+  // policy never learned which way to climb (docs/table1.md, session 33).
+  // 0 = the paper.
+  double altitude_progress_reward = 0.0;
   template <typename A> void Serialize(A* a) {
     a->Visit("kind", &kind);
     a->Visit("phi", &phi);
@@ -209,6 +217,7 @@ struct RewardConfig {
     a->Visit("shaping_scale", &shaping_scale);
     a->Visit("clip_shaping_at_zero", &clip_shaping_at_zero);
     a->Visit("progress_reward", &progress_reward);
+    a->Visit("altitude_progress_reward", &altitude_progress_reward);
   }
   void Validate() const;
 };
