@@ -205,6 +205,9 @@ int TrainCluster::Supervise() {
         const ClusterTotals t = progress_.Totals(Now());
         latency_samples_ms_.push_back(t.max_weights_latency_ms);
       }
+      if (s.role() == "learner" && !first_learner_updates_) {
+        first_learner_updates_ = CounterValue(s, "updates");
+      }
       if (s.role() == "learner" && CounterValue(s, "updates") > 0) {
         wait_fraction_sum_ += CounterValue(s, "data_wait_fraction");
         ++wait_fraction_samples_;
@@ -297,10 +300,12 @@ std::string TrainCluster::RolesRestarted() const {
 void TrainCluster::Summarize() {
   const ClusterTotals t = progress_.Totals(Now());
   const double elapsed = Now();
+  const double updates_this_run = t.updates - first_learner_updates_.value_or(0);
   std::printf(
       "trackgym train: %.0f s, %.0f env steps (%.1f steps/s), %.0f updates (%.2f/s), data wait %.1f%%, "
       "%.0f episodes, recent success %.0f%%, curriculum level %.0f, %s\n",
-      elapsed, t.env_steps, t.env_steps / std::max(elapsed, 1.0), t.updates, t.updates / std::max(elapsed, 1.0),
+      elapsed, t.env_steps, t.env_steps / std::max(elapsed, 1.0), t.updates,
+      updates_this_run / std::max(elapsed, 1.0),
       wait_fraction_samples_ ? 100 * wait_fraction_sum_ / wait_fraction_samples_ : 0.0, t.episodes,
       100 * t.success_rate, t.curriculum_level, RolesRestarted().c_str());
   if (!latency_samples_ms_.empty()) {

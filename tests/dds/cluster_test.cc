@@ -9,6 +9,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -224,6 +225,16 @@ TEST_F(ClusterTest, TrainsSurvivesAKilledActorStopsCleanlyResumesAndEvaluates) {
   EXPECT_NE(learner_log.find("resumed from " + run + "/checkpoints/checkpoint-"), std::string::npos) << learner_log;
   EXPECT_NE(ReadTextFile(run + "/logs/replay.log").find("restored"), std::string::npos);
   EXPECT_GT(LastMetric(run + "/metrics.jsonl", "updates"), updates);
+  // The summary's rate counts this run's updates, not those it resumed from.
+  const std::string resume_out = ReadTextFile(tmp.path() + "/resume.out");
+  const auto summary = resume_out.rfind("trackgym train: ");
+  ASSERT_NE(summary, std::string::npos) << resume_out;
+  double seconds = 0, total_updates = 0, rate = 0;
+  ASSERT_EQ(std::sscanf(resume_out.c_str() + summary,
+                        "trackgym train: %lf s, %*f env steps (%*f steps/s), %lf updates (%lf/s)", &seconds,
+                        &total_updates, &rate), 3) << resume_out;
+  EXPECT_GT(total_updates, updates) << "the total counts the resumed run's updates too";
+  EXPECT_LE(rate * seconds, total_updates - updates + 0.01 * seconds + rate + 1) << resume_out;
   EXPECT_EQ(RunIdOf(run), run_id) << "--resume keeps the run's identity";
   EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kCluster), std::vector<std::string>{});
   // 40 s with a checkpoint every 20 s: one evaluated while training, then the final one.

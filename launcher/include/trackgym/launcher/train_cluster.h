@@ -28,6 +28,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -107,6 +108,9 @@ class TrainCluster : public Application {
   std::vector<double> latency_samples_ms_;
   double wait_fraction_sum_ = 0;
   int wait_fraction_samples_ = 0;
+  // The learner's update count in its first status: a resumed run starts
+  // from its checkpoint's, and the summary's rate counts this run's updates.
+  std::optional<double> first_learner_updates_;
 };
 
 }  // namespace trackgym::launcher
