@@ -173,8 +173,10 @@ StepResult DroneEnv::Step(int action) {
 Observation DroneEnv::Observe() {
   const RigidBodyState s = world_.agent_state();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = s.orientation.toRotationMatrix();
-  pose.translation() = s.position + pose.linear() * Eigen::Vector3d(kCameraForwardOffset, 0, 0);
+  pose.linear() = config_.camera.mount == "gimbal"
+                      ? Eigen::AngleAxisd(s.yaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix()
+                      : s.orientation.toRotationMatrix();
+  pose.translation() = s.position + s.orientation * Eigen::Vector3d(kCameraForwardOffset, 0, 0);
   Observation obs;
   camera_.Render(pose, target_.position(), target_.yaw(), &obs.camera);
 

@@ -80,6 +80,7 @@ void CameraConfig::Validate() const {
   ConfigCheck(max_depth > near_clip, "max_depth", Str(max_depth), "must exceed near_clip");
   ConfigCheck(supersampling >= 1 && supersampling <= 8, "supersampling", std::to_string(supersampling),
               "must be in [1, 8]");
+  OneOf(mount, "mount", {"body", "gimbal"});
 }
 
 void SceneConfig::Validate() const {

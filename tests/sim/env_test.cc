@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "log_guard.h"
 #include "trackgym/common/config_loader.h"
@@ -178,6 +180,43 @@ TEST_F(EnvTest, AltitudeProgressRewardPaysForEachMetreTheAltitudeGapShrank) {
         << "climbing away from the target costs";
   }
   EXPECT_GE(episodes_with_a_gap, 2) << "the seeds give targets above or below the start";
+}
+
+// The row where the sky ends, the median over the frame's columns (an
+// obstacle may stand in some of them).
+int HorizonRow(const RgbdFrame& frame, double max_depth) {
+  std::vector<int> rows;
+  for (int x = 0; x < frame.width; ++x) {
+    int y = 0;
+    while (y < frame.height && frame.depth[y * frame.width + x] >= 0.999 * max_depth) ++y;
+    rows.push_back(y);
+  }
+  std::nth_element(rows.begin(), rows.begin() + rows.size() / 2, rows.end());
+  return rows[rows.size() / 2];
+}
+
+TEST_F(EnvTest, AGimbalHoldsTheViewLevelWhereABodyMountedCameraTiltsWithTheAirframe) {
+  EnvConfig body_config;
+  body_config.curriculum.min_distance = 40;  // nothing near: the test watches the horizon
+  body_config.curriculum.max_distance = 50;
+  EnvConfig gimbal_config = body_config;
+  gimbal_config.camera.mount = "gimbal";
+  DroneEnv body(body_config);
+  DroneEnv gimbal(gimbal_config);
+  const Observation body_start = body.Reset(7);
+  const Observation gimbal_start = gimbal.Reset(7);
+  EXPECT_TRUE(SameObservation(body_start, gimbal_start)) << "hovering level, both mounts see the same";
+  const double max_depth = body_config.camera.max_depth;
+  const int level_row = HorizonRow(body_start.camera, max_depth);
+  ASSERT_GT(level_row, 0);
+  ASSERT_LT(level_row, body_config.camera.height);
+  // The first step forward pitches the airframe nose down while it speeds up.
+  const StepResult b = body.Step(static_cast<int>(Action::kForward));
+  const StepResult g = gimbal.Step(static_cast<int>(Action::kForward));
+  ASSERT_EQ(b.info.distance, g.info.distance) << "the mount changes the view, not the flight";
+  EXPECT_LT(HorizonRow(b.observation.camera, max_depth), level_row - 5) << "the body-mounted view tilts down";
+  EXPECT_NEAR(HorizonRow(g.observation.camera, max_depth), level_row, 1) << "the gimbal's stays level";
+  EXPECT_EQ(b.observation.vector, g.observation.vector) << "the flight readings do not depend on the mount";
 }
 
 TEST_F(EnvTest, ForwardActionMovesAboutSpeedTimesPeriod) {

@@ -100,6 +100,13 @@ struct CameraConfig {
   // target, 8 cm tall seen edge-on, shows in the first frame of 36% of
   // basic episodes 10–15 m away and of 2–4% beyond 15 m (docs/simulator.md).
   int supersampling = 1;
+  // body: fixed to the airframe, so every change of speed tilts the view
+  // (12–16° at an action change, against the 45-row frame's ±19.4°, then
+  // 3.4° in steady forward flight), and where the target sits in the frame
+  // says little about whether it is above or below. gimbal: a two-axis
+  // gimbal, as on most camera drones, holds the camera level; it turns with
+  // the yaw only.
+  std::string mount = "body";  // body | gimbal
   template <typename A> void Serialize(A* a) {
     a->Visit("width", &width);
     a->Visit("height", &height);
@@ -107,6 +114,7 @@ struct CameraConfig {
     a->Visit("near_clip", &near_clip);
     a->Visit("max_depth", &max_depth);
     a->Visit("supersampling", &supersampling);
+    a->Visit("mount", &mount);
   }
   void Validate() const;
 };
