@@ -2,8 +2,8 @@
 """How far the camera's view tilts as the drone flies, for each camera mount.
 
 Flies a fixed sequence of actions from a hover (the target 40-50 m away,
-out of the way) and prints, after every step, the horizon's row in the depth
-frame and the view's tilt it implies (+ = nose down), once with the camera
+out of the way) and prints, after every step, the view's tilt (+ = nose
+down) that the horizon's row in the depth frame implies, once with the camera
 fixed to the airframe (env.camera.mount body) and once on a gimbal. A
 target's row in the frame tells whether it is above or below the drone only
 as far as this tilt is small against the frame's vertical field of view.
@@ -27,13 +27,13 @@ def horizon_row(depth, max_depth):
     return float(np.median(rows))
 
 
-def fly(config, mount):
+def fly(config, mount, horizontal_fov_deg):
     env = trackgym.DroneEnv(config, {"env.curriculum.min_distance": 40, "env.curriculum.max_distance": 50,
                                      "env.camera.mount": mount})
     obs, _ = env.reset(7)
     height, width = obs["depth"].shape
     max_depth = float(obs["depth"].max())
-    vfov_deg = 2 * math.degrees(math.atan(math.tan(math.radians(45)) * height / width))
+    vfov_deg = 2 * math.degrees(math.atan(math.tan(math.radians(horizontal_fov_deg / 2)) * height / width))
     level = horizon_row(obs["depth"], max_depth)
     tilts = []
     for action in SEQUENCE:
@@ -45,8 +45,9 @@ def fly(config, mount):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--config", default="configs/basic.yaml")
+    parser.add_argument("--horizontal-fov", type=float, default=90.0, help="the config's env.camera.horizontal_fov_deg")
     args = parser.parse_args()
-    results = {mount: fly(args.config, mount) for mount in ("body", "gimbal")}
+    results = {mount: fly(args.config, mount, args.horizontal_fov) for mount in ("body", "gimbal")}
     vfov_deg, height, _ = results["body"]
     print(f"{args.config}: vertical field of view ±{vfov_deg / 2:.1f}°; the view's tilt after each step in"
           f" degrees (+ = nose down; one row is {vfov_deg / height:.2f}°)")
