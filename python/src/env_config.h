@@ -28,7 +28,7 @@ inline py::dict EnvSummary(const sim::EnvConfig& c) {
   d["height"] = c.camera.height;
   d["width"] = c.camera.width;
   d["max_depth"] = c.camera.max_depth;
-  d["vector_size"] = sim::kVectorObservationSize;
+  d["vector_size"] = sim::VectorObservationSize(c);
   d["num_actions"] = sim::kNumActions;
   d["max_steps"] = c.max_steps;
   d["scene"] = c.scene.kind;

@@ -35,7 +35,7 @@ inline py::dict ObservationDict(const std::shared_ptr<Observation>& observation)
   py::dict obs;
   obs["depth"] = py::array_t<float>({h, w}, owned->camera.depth.data(), keep);
   obs["rgb"] = py::array_t<uint8_t>({h, w, py::ssize_t{3}}, owned->camera.rgb.data(), keep);
-  obs["vector"] = py::array_t<float>({py::ssize_t{sim::kVectorObservationSize}}, owned->vector.data(), keep);
+  obs["vector"] = py::array_t<float>({static_cast<py::ssize_t>(owned->vector.size())}, owned->vector.data(), keep);
   return obs;
 }
 

@@ -93,14 +93,15 @@ class PyPolicy {
       throw py::value_error("obs['depth'] must be " + std::to_string(h) + " x " + std::to_string(w) +
                             ", the camera this policy was trained with");
     }
-    if (vector.size() != sim::kVectorObservationSize) {
-      throw py::value_error("obs['vector'] must hold " + std::to_string(sim::kVectorObservationSize) + " values");
+    const int readings = sim::VectorObservationSize(config_.env);
+    if (vector.size() != readings) {
+      throw py::value_error("obs['vector'] must hold " + std::to_string(readings) + " values");
     }
     sim::Observation o;
     o.camera.height = h;
     o.camera.width = w;
     o.camera.depth.assign(depth.data(), depth.data() + depth.size());
-    std::copy(vector.data(), vector.data() + vector.size(), o.vector.begin());
+    o.vector.assign(vector.data(), vector.data() + vector.size());
     if (model_.use_rgb) {
       const auto rgb = obs["rgb"].cast<Bytes>();
       if (rgb.ndim() != 3 || rgb.shape(0) != h || rgb.shape(1) != w || rgb.shape(2) != 3) {

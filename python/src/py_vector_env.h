@@ -91,7 +91,7 @@ class PyVectorEnv {
     Arrays a;
     a.depth = py::array_t<float>({n, h, w});
     a.rgb = py::array_t<uint8_t>({n, h, w, py::ssize_t{3}});
-    a.vector = py::array_t<float>({n, py::ssize_t{sim::kVectorObservationSize}});
+    a.vector = py::array_t<float>({n, py::ssize_t{sim::VectorObservationSize(envs_.config())}});
     a.reward = py::array_t<double>(n);
     a.terminated = py::array_t<bool>(n);
     a.truncated = py::array_t<bool>(n);

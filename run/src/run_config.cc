@@ -11,6 +11,12 @@ void RunConfig::DeriveDefaults() {
     model.width = env.camera.width;
     model.height = env.camera.height;
   }
+  if (env.observation.range_rate && model.vector_dim == defaults.vector_dim &&
+      model.vector_scale == defaults.vector_scale) {
+    model.vector_dim = sim::VectorObservationSize(env);
+    // m per step: a step forward toward the target (1 m) reads −2.
+    model.vector_scale.push_back(0.5);
+  }
 }
 
 void RunConfig::Validate() const {
@@ -29,10 +35,11 @@ void RunConfig::Validate() const {
               "must equal env.camera.height (" + std::to_string(env.camera.height) + ")");
   ConfigCheck(model.width == env.camera.width, "model.width", std::to_string(model.width),
               "must equal env.camera.width (" + std::to_string(env.camera.width) + ")");
-  ConfigCheck(model.vector_dim == sim::kVectorObservationSize, "model.vector_dim",
+  ConfigCheck(model.vector_dim == sim::VectorObservationSize(env), "model.vector_dim",
               std::to_string(model.vector_dim),
               "must equal the environment's vector observation size (" +
-                  std::to_string(sim::kVectorObservationSize) + ")");
+                  std::to_string(sim::VectorObservationSize(env)) +
+                  (env.observation.range_rate ? ", with" : ", without") + " env.observation.range_rate)");
   ConfigCheck(training.evaluation.level <= env.curriculum.max_level, "training.evaluation.level",
               std::to_string(training.evaluation.level),
               "must not exceed env.curriculum.max_level (" + std::to_string(env.curriculum.max_level) + ")");

@@ -20,6 +20,8 @@ const char* ActionName(int action) {
   return action >= 0 && action < kNumActions ? names[action] : "invalid";
 }
 
+int VectorObservationSize(const EnvConfig& config) { return kFlightReadings + (config.observation.range_rate ? 1 : 0); }
+
 DroneEnv::DroneEnv(const EnvConfig& config)
     : config_(config),
       level_(config.curriculum.level),
@@ -76,6 +78,7 @@ Observation DroneEnv::ResetImpl(uint64_t seed, const Scene* scene) {
   done_ = false;
   const StepInfo start_info = Measure();
   distance_ = start_info.distance;
+  range_rate_ = 0;
   altitude_gap_ = std::abs(start_info.altitude_gap);
   return Observe();
 }
@@ -151,6 +154,7 @@ StepResult DroneEnv::Step(int action) {
   }
   result.reward += r.progress_reward * (distance_ - result.info.distance);
   result.reward += r.altitude_progress_reward * (altitude_gap_ - std::abs(result.info.altitude_gap));
+  range_rate_ = result.info.distance - distance_;
   distance_ = result.info.distance;
   altitude_gap_ = std::abs(result.info.altitude_gap);
   return_ += result.reward;
@@ -193,6 +197,7 @@ Observation DroneEnv::Observe() {
                 static_cast<float>(l - p.y()),
                 static_cast<float>(p.z()),
                 static_cast<float>(config_.geofence.max_altitude - p.z())};
+  if (config_.observation.range_rate) obs.vector.push_back(static_cast<float>(range_rate_));
   return obs;
 }
 

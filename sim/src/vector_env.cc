@@ -133,7 +133,7 @@ void VectorEnv::Write(const Observation& observation, int index, const EnvConfig
   if (out.depth) std::copy(observation.camera.depth.begin(), observation.camera.depth.end(), out.depth + row * pixels);
   if (out.rgb) std::copy(observation.camera.rgb.begin(), observation.camera.rgb.end(), out.rgb + row * pixels * 3);
   if (out.vector) {
-    std::copy(observation.vector.begin(), observation.vector.end(), out.vector + row * kVectorObservationSize);
+    std::copy(observation.vector.begin(), observation.vector.end(), out.vector + row * observation.vector.size());
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "child_process.h"
 #include "trackgym/common/config_loader.h"
@@ -256,6 +258,26 @@ TEST_F(ConfigTest, TheNetworksInputFollowsTheCameraUnlessItsSizeIsSet) {
     ADD_FAILURE() << "a network of another width than the camera";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "model.width");
+  }
+}
+
+TEST_F(ConfigTest, TheNetworksVectorInputFollowsTheRangeRateReadingUnlessItsSizeIsSet) {
+  const auto paper = LoadConfig<run::RunConfig>(Write("{}\n"));
+  EXPECT_EQ(paper.model.vector_dim, 10);
+  const auto with_rate = LoadConfig<run::RunConfig>(Write("{}\n"), {"env.observation.range_rate=true"});
+  EXPECT_EQ(with_rate.model.vector_dim, 11);
+  ASSERT_EQ(with_rate.model.vector_scale.size(), size_t{11});
+  EXPECT_EQ(std::vector<double>(with_rate.model.vector_scale.begin(), with_rate.model.vector_scale.end() - 1),
+            paper.model.vector_scale);
+  EXPECT_GT(with_rate.model.vector_scale.back(), 0);
+  try {
+    // A scale of its own for the paper's ten readings states the network's input.
+    LoadConfig<run::RunConfig>(Write("model:\n  vector_scale: [1, 1, 1, 10, 100, 100, 100, 100, 10, 100]\n"),
+                               {"env.observation.range_rate=true"});
+    ADD_FAILURE() << "a network without the range rate's input";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "model.vector_dim");
+    EXPECT_NE(std::string(e.what()).find("11"), std::string::npos) << e.what();
   }
 }
 

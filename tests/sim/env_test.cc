@@ -182,6 +182,51 @@ TEST_F(EnvTest, AltitudeProgressRewardPaysForEachMetreTheAltitudeGapShrank) {
   EXPECT_GE(episodes_with_a_gap, 2) << "the seeds give targets above or below the start";
 }
 
+TEST_F(EnvTest, TheRangeRateReadingSaysWhetherAClimbBroughtTheTargetCloser) {
+  EnvConfig paper;
+  paper.curriculum.min_distance = 4;  // near, so a climb changes the distance clearly
+  paper.curriculum.max_distance = 5;
+  paper.curriculum.altitude_offset = 4;
+  EnvConfig with_rate = paper;
+  with_rate.observation.range_rate = true;
+  ASSERT_EQ(VectorObservationSize(paper), kFlightReadings);
+  ASSERT_EQ(VectorObservationSize(with_rate), kFlightReadings + 1);
+  DroneEnv without(paper), with(with_rate);
+  int episodes_with_a_gap = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    const Observation a = without.Reset(seed, Scene{}), b = with.Reset(seed, Scene{});
+    ASSERT_EQ(a.vector.size(), size_t{kFlightReadings});
+    ASSERT_EQ(b.vector.size(), size_t{kFlightReadings + 1});
+    EXPECT_EQ(b.vector.back(), 0.0f) << "no change before the first step";
+    const double gap = with.Measure().altitude_gap;
+    if (std::abs(gap) < 2.5) continue;  // the climb must not reach the target
+    ++episodes_with_a_gap;
+    const Action toward = gap > 0 ? Action::kUp : Action::kDown;
+    const Action away = gap > 0 ? Action::kDown : Action::kUp;
+    for (const Action action : {toward, away}) {
+      const Observation start = without.Reset(seed, Scene{});
+      with.Reset(seed, Scene{});
+      float distance = start.vector[3];
+      for (int t = 0; t < 2; ++t) {
+        const StepResult ra = without.Step(static_cast<int>(action)), rb = with.Step(static_cast<int>(action));
+        ASSERT_FALSE(rb.terminated || rb.truncated) << "seed " << seed;
+        ASSERT_TRUE(std::equal(ra.observation.vector.begin(), ra.observation.vector.end(),
+                               rb.observation.vector.begin()))
+            << "the paper's ten readings are unchanged";
+        const float rate = rb.observation.vector.back();
+        EXPECT_NEAR(rate, rb.observation.vector[3] - distance, 1e-5) << "the distance's change over the step";
+        if (action == toward) {
+          EXPECT_LT(rate, -0.05) << "seed " << seed << ": climbing toward the target";
+        } else {
+          EXPECT_GT(rate, 0.05) << "seed " << seed << ": climbing away from it";
+        }
+        distance = rb.observation.vector[3];
+      }
+    }
+  }
+  EXPECT_GE(episodes_with_a_gap, 2) << "the seeds give targets above or below the start";
+}
+
 // The row where the sky ends, the median over the frame's columns (an
 // obstacle may stand in some of them).
 int HorizonRow(const RgbdFrame& frame, double max_depth) {

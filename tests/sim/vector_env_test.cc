@@ -15,12 +15,14 @@ namespace {
 
 class VectorEnvTest : public testing::TrackGymTest {
  protected:
-  // A short episode (12 steps) on a small camera, so that auto-resets come soon.
+  // A short episode (12 steps) on a small camera, so that auto-resets come
+  // soon; with the optional range rate, whose reading restarts at each reset.
   static EnvConfig ShortEpisodes() {
     EnvConfig c;
     c.camera.width = 32;
     c.camera.height = 12;
     c.max_steps = 12;
+    c.observation.range_rate = true;
     return c;
   }
 };
@@ -29,7 +31,8 @@ class VectorEnvTest : public testing::TrackGymTest {
 struct Buffers {
   Buffers(int n, const EnvConfig& c)
       : pixels(static_cast<size_t>(c.camera.width * c.camera.height)),
-        depth(n * pixels), rgb(n * pixels * 3), vector(n * kVectorObservationSize), reward(n),
+        readings(static_cast<size_t>(VectorObservationSize(c))),
+        depth(n * pixels), rgb(n * pixels * 3), vector(n * readings), reward(n),
         terminated(new bool[n]), truncated(new bool[n]), step(n) {}
   VectorEnv::Batch batch() {
     VectorEnv::Batch b;
@@ -45,10 +48,11 @@ struct Buffers {
   bool RowIs(int i, const Observation& o) const {
     return std::memcmp(depth.data() + i * pixels, o.camera.depth.data(), pixels * sizeof(float)) == 0 &&
            std::memcmp(rgb.data() + i * pixels * 3, o.camera.rgb.data(), pixels * 3) == 0 &&
-           std::memcmp(vector.data() + i * kVectorObservationSize, o.vector.data(),
-                       kVectorObservationSize * sizeof(float)) == 0;
+           o.vector.size() == readings &&
+           std::memcmp(vector.data() + i * readings, o.vector.data(), readings * sizeof(float)) == 0;
   }
   size_t pixels;
+  size_t readings;
   std::vector<float> depth;
   std::vector<uint8_t> rgb;
   std::vector<float> vector;

@@ -40,7 +40,8 @@ struct RunConfig {
     a->Visit("training", &training);
   }
   // The network's input size follows env.camera while model.width and
-  // model.height are at their defaults (set them only to state the same size).
+  // model.height are at their defaults (set them only to state the same size),
+  // and env.observation.range_rate while model.vector_dim and vector_scale are.
   void DeriveDefaults();
   // Each section's Validate(), then that the network fits the environment.
   void Validate() const;

@@ -12,10 +12,10 @@
 // not thread-safe. Throws std::runtime_error on construction when OSMesa or
 // the config is unusable; Step() after an episode ended throws logic_error.
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "trackgym/common/wire_enums.h"
 #include "trackgym/sim/camera.h"
@@ -33,13 +33,16 @@ enum class Action : int { kUp = 0, kDown, kYawRight, kYawLeft, kForward, kBackwa
 inline constexpr int kNumActions = 6;
 const char* ActionName(int action);
 
-// velocity (body frame, 3), distance to target (1), signed distances to the
-// six geofence planes: x−min, x_max−x, y−min, y_max−y, altitude, max−altitude.
-inline constexpr int kVectorObservationSize = 10;
+// The paper's flight readings: velocity (body frame, 3), distance to target
+// (1), signed distances to the six geofence planes: x−min, x_max−x, y−min,
+// y_max−y, altitude, max−altitude. With env.observation.range_rate, the
+// distance's change over the last step follows them.
+inline constexpr int kFlightReadings = 10;
+int VectorObservationSize(const EnvConfig& config);
 
 struct Observation {
   RgbdFrame camera;
-  std::array<float, kVectorObservationSize> vector{};
+  std::vector<float> vector;  // VectorObservationSize(config) readings
 };
 
 struct StepInfo {
@@ -99,6 +102,7 @@ class DroneEnv {
   double return_ = 0;
   double distance_ = 0;  // to the target after the last Reset or Step, for progress_reward
   double altitude_gap_ = 0;  // |altitude gap| then, for altitude_progress_reward
+  double range_rate_ = 0;    // distance_ minus the one before it (0 after a Reset)
   bool done_ = true;
 };
 

@@ -119,6 +119,16 @@ struct CameraConfig {
   void Validate() const;
 };
 
+struct ObservationConfig {
+  // Appends the range rate, d_t − d_{t−1} in m per step (0 after a reset),
+  // to the flight readings. The distance alone does not say whether the
+  // target is above or below once it has left the frame; its change over a
+  // climb does, and an LSTM did not learn to take that difference itself
+  // (docs/table1.md, session 35). Off: the paper's ten readings.
+  bool range_rate = false;
+  template <typename A> void Serialize(A* a) { a->Visit("range_rate", &range_rate); }
+};
+
 struct SceneConfig {
   std::string kind = "basic";      // basic | complex
   std::string variant = "outdoor"; // complex only: outdoor | indoor
@@ -246,6 +256,7 @@ struct EnvConfig {
   ControllerConfig controller;
   ActionConfig actions;
   CameraConfig camera;
+  ObservationConfig observation;
   SceneConfig scene;
   TargetConfig target;
   CurriculumConfig curriculum;
@@ -259,6 +270,7 @@ struct EnvConfig {
     a->Visit("controller", &controller);
     a->Visit("actions", &actions);
     a->Visit("camera", &camera);
+    a->Visit("observation", &observation);
     a->Visit("scene", &scene);
     a->Visit("target", &target);
     a->Visit("curriculum", &curriculum);

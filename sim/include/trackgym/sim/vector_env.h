@@ -41,7 +41,7 @@ class VectorEnv {
   struct Batch {
     float* depth = nullptr;         // n × height × width, metres
     uint8_t* rgb = nullptr;         // n × height × width × 3
-    float* vector = nullptr;        // n × kVectorObservationSize
+    float* vector = nullptr;        // n × VectorObservationSize(config)
     double* reward = nullptr;       // n
     bool* terminated = nullptr;     // n
     bool* truncated = nullptr;      // n
