@@ -95,7 +95,7 @@ sim::Observation RandomObservation(int height, int width, uint32_t seed) {
   auto next = [&] { return x = x * 1664525u + 1013904223u; };
   for (int i = 0; i < height * width; ++i) o.camera.depth.push_back(static_cast<float>(next() % 12000) / 100.0f);
   for (int i = 0; i < height * width * 3; ++i) o.camera.rgb.push_back(static_cast<uint8_t>(next() >> 24));
-  for (auto& v : o.vector) v = static_cast<float>(next() % 1000) / 10.0f;
+  for (int i = 0; i < sim::kFlightReadings; ++i) o.vector.push_back(static_cast<float>(next() % 1000) / 10.0f);
   return o;
 }
 
