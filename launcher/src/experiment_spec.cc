@@ -122,6 +122,7 @@ run::RunConfig ExperimentRunConfig(const ExperimentSpec& spec, const ExperimentM
   config.training.checkpoint_at_episodes = stage.EvaluatedMarks();
   config.training.init_from = init_from;
   if (spec.evaluation.level >= 0) config.training.evaluation.level = spec.evaluation.level;
+  config.DeriveDefaults();
   try {
     config.Validate();
   } catch (const ConfigError& e) {

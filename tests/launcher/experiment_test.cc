@@ -21,6 +21,7 @@
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/poll_until.h"
 #include "trackgym/run/run_config.h"
+#include "trackgym/sim/drone_env.h"
 #include "trackgym/launcher/experiment_spec.h"
 #include "trackgym/launcher/shm_janitor.h"
 
@@ -164,6 +165,20 @@ TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
   out = error("methods:\n  - {name: A, set: [learner.gama=0.9]}\n" + stage);
   EXPECT_NE(out.find("learner.gama"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(out_ + "/spec.yaml")) << "nothing started";
+}
+
+// A method or stage that switches on the range-rate reading gets a network with one more input, as `trackgym
+// train --set` gives it.
+TEST_F(ExperimentTest, ARunConfigDerivesTheNetworksInputsFromItsOverrides) {
+  WriteFile(spec_, "seeds: [3]\nstages:\n  - {name: basic, config: basic.yaml, max_episodes: 10}\n"
+                   "  - {name: rate, config: basic.yaml, max_episodes: 10, set: [env.observation.range_rate=true]}\n"
+                   "methods:\n  - {name: A}\n");
+  const launcher::ExperimentSpec spec = launcher::LoadExperimentSpec(spec_);
+  const run::RunConfig plain = launcher::ExperimentRunConfig(spec, spec.methods[0], spec.stages[0], 3, "");
+  const run::RunConfig rate = launcher::ExperimentRunConfig(spec, spec.methods[0], spec.stages[1], 3, "");
+  EXPECT_EQ(plain.model.vector_dim, sim::kFlightReadings);
+  EXPECT_EQ(rate.model.vector_dim, sim::kFlightReadings + 1);
+  EXPECT_EQ(rate.model.vector_scale.size(), size_t{sim::kFlightReadings + 1});
 }
 
 // The shipped Table I spec loads with every run config of its grid, and its
