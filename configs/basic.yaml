@@ -30,9 +30,24 @@ env:
     # so circling next to the target pays; capping the shaping at 0 makes it
     # pay nothing (docs/results.md, runs 9 and 11-13).
     clip_shaping_at_zero: true
+  # The distance's change over the last step (m), after the paper's ten
+  # flight readings: once the target has left the frame, it says whether a
+  # climb or a turn brought the target closer, which the distance alone does
+  # not. With the target up to 4 m above or below, a policy learned from
+  # scratch in an hour scored 40% without it and 80% with it; on this task
+  # (seed 1) the first evaluation at or above 60% came after 2,924 updates
+  # (6 minutes) instead of 17,824, and 15,000 episodes ended at 97% instead
+  # of 94% (docs/table1.md, sessions 35-36).
+  observation:
+    range_rate: true
   # A successful interception takes ~12 steps here; 100 steps bound a lost one.
   max_steps: 100
 model:
+  # The ten flight readings and the range rate (scaled so that a 1 m step
+  # toward the target reads -2), stated so that a program reading this
+  # section alone builds the network the env's observations fit.
+  vector_dim: 11
+  vector_scale: [2, 2, 2, 20, 100, 100, 100, 100, 10, 100, 0.5]
   conv_channels: [16, 32, 32]
   fc_size: 128
   lstm_size: 128

@@ -21,7 +21,9 @@
 # sequences overlapping by half, the stored LSTM state and a 4-step burn-in
 # (none for DQN_CNN, which has no LSTM), 3-step targets, values learned in
 # hundredths of the reward without value rescaling, prioritized replay (eq. 8–9), Ape-X actors with εz-greedy exploration, the
-# same network sizes, learning rate schedule and replay. What differs is
+# same network sizes, learning rate schedule and replay, and the same flight
+# readings: the paper's ten plus the distance's change over the last step
+# (env.observation.range_rate, since v10; DQN_CNN reads depth only). What differs is
 # only what the paper varies: the algorithm (double Q, dueling head, or the
 # depth-only CNN without LSTM) and the reward (cascade or not).
 #

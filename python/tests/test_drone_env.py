@@ -25,7 +25,7 @@ def test_reset_and_step_return_what_the_spaces_describe(basic_preset):
     assert set(obs) == {"depth", "rgb", "vector"}
     assert obs["depth"].shape == (36, 48) and obs["depth"].dtype == np.float32
     assert obs["rgb"].shape == (36, 48, 3) and obs["rgb"].dtype == np.uint8
-    assert obs["vector"].shape == (10,) and obs["vector"].dtype == np.float32
+    assert obs["vector"].shape == (11,) and obs["vector"].dtype == np.float32  # the presets read the range rate
     assert env.observation_space.contains(obs)
     assert info["step"] == 0 and info["termination"] == "none" and info["distance"] > 0
     obs, reward, terminated, truncated, info = env.step(4)

@@ -14,7 +14,8 @@ gymnasium.Env registered as "TrackGym/Intercept-v0".
 Observations are dicts of numpy arrays: "depth" (H, W) float32 metres,
 "rgb" (H, W, 3) uint8, "vector" (10,) float32 (body velocity, distance to the
 target, distances to the six geofence planes; (11,) with
-env.observation.range_rate, the distance's change over the last step last). Actions: 0 up, 1 down,
+env.observation.range_rate, on in the presets, the distance's change over the
+last step last). Actions: 0 up, 1 down,
 2 yaw right, 3 yaw left, 4 forward, 5 backward (ACTION_NAMES).
 """
 

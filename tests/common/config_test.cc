@@ -127,6 +127,12 @@ TEST_F(ConfigTest, ShippedPresetsLoad) {
     EXPECT_EQ(ConfigToYaml(config.learner), ConfigToYaml(basic.learner)) << name;
   }
   EXPECT_EQ(LoadConfig<run::RunConfig>(configs + "complex_indoor.yaml").env.scene.variant, "indoor");
+  // The presets read the range rate, and their model section alone (as a program acting without a run config
+  // reads it) builds the network that fits.
+  EXPECT_TRUE(basic.env.observation.range_rate);
+  const auto model_alone = LoadConfigFromYaml<policy::ModelConfig>(YAML::LoadFile(configs + "basic.yaml")["model"],
+                                                                   "basic.yaml");
+  EXPECT_EQ(ConfigToYaml(model_alone), ConfigToYaml(basic.model));
 }
 
 TEST_F(ConfigTest, APresetChangesOnlyWhatItNamesOfItsBase) {

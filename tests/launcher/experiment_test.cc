@@ -227,6 +227,11 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
             at_top(hardest, hardest.altitude_offset, hardest.altitude_step));
   EXPECT_EQ(wide.env.camera.supersampling, 4);
   EXPECT_EQ(complex.env.camera.supersampling, 4);
+  for (const run::RunConfig* stage : {&basic, &wide, &complex}) {
+    // Every stage reads the range rate, so the network the basic stage trains is the one the others load.
+    EXPECT_TRUE(stage->env.observation.range_rate);
+    EXPECT_EQ(stage->model.vector_dim, sim::kFlightReadings + 1);
+  }
   EXPECT_EQ(basic.env.max_steps, 100);
   EXPECT_EQ(wide.env.max_steps, complex.env.max_steps);
   for (const run::RunConfig* transferred : {&wide, &complex}) {
