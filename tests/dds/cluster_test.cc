@@ -662,6 +662,9 @@ TEST_F(ClusterTest, ASecureRunTrainsWhileOutsidersReachNothingAndActorsCannotPub
 
   TransportConfig insider = config.transport;
   insider.shared_memory = false;
+  // On a loaded machine the authentication handshake is retried, and Fast DDS's stateless writers see the
+  // same remote reader again; they update its locators and say so (seen once in a clean-clone CI).
+  ExpectLogContaining("Attempting to add existing reader, updating information");
   auto actor = std::make_shared<DdsParticipant>(insider, "rogue-actor", SecurityRole::kActor);
   TopicWriter<msg::Sequence> experience(actor, topics::kExperience);  // what an actor may do
   // Authentication, then secure discovery: the whole test takes 12 s on a quiet machine, but once in a
