@@ -47,11 +47,11 @@ stages:
   # 6-15 m away within 45° of the heading and ±1 m of the agent's altitude,
   # as in the basic stage, and each level adds 2.5 m, 15° and 0.5 m, up to
   # complex level 3's 21-30 m, 135° (outside the field of view at the start)
-  # and ±4 m at level 6, and a moving target (below), without obstacles. The
+  # and ±4 m at level 6, over the hovering target, without obstacles. The
   # basic stage never shows these targets: its 94% policy scored 6% at
   # complex level 3 even with no obstacles, which the scripted pursuit solves
   # 100% of the time (docs/table1.md, v3). This way the complex stage has
-  # only the obstacles left to learn. Its camera renders 4×4
+  # only obstacles and a moving target left to learn. Its camera renders 4×4
   # samples per pixel, as configs/complex.yaml's does: with one, the target
   # is invisible in almost every first frame beyond 15 m (docs/simulator.md).
   #
@@ -83,14 +83,6 @@ stages:
   # and its interceptions took 70 steps (docs/table1.md, v5). Starting the
   # target at ±2.5 m (v7) instead of ±1 m scored 3% at level 3 where v6 had
   # 17% (docs/table1.md, v7).
-  #
-  # Its target flies between random waypoints like the complex one, at a
-  # speed that rises from 0 (level 0 is the basic task) by 0.1833 m/s per
-  # level to complex level 3's 1.1 m/s at level 6 (since v11). v10's
-  # basic_wide policy, 58% at level 6 over the hovering target, scored 36%
-  # at complex level 3 with no obstacles, 34% with 10, 26% with 20 and 18%
-  # with the complex scene's 40: the moving target cost more than the
-  # obstacles (docs/table1.md, session 37).
   - name: basic_wide
     config: ../configs/basic.yaml
     set: [training.curriculum.enabled=true, training.curriculum.success_threshold=0.4, training.curriculum.window=200,
@@ -98,8 +90,7 @@ stages:
           env.curriculum.max_level=6, env.curriculum.min_distance_step=2.5, env.curriculum.distance_step=2.5,
           env.curriculum.bearing_step_deg=15, env.curriculum.altitude_step=0.5, env.camera.supersampling=4,
           replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5, learner.learning_rate=1e-4,
-          learner.learning_rate_final=1e-4, env.max_steps=150,
-          env.target.behavior=random_waypoints, env.target.speed=0, env.curriculum.speed_step=0.1833]
+          learner.learning_rate_final=1e-4, env.max_steps=150]
     init_from: basic
     max_episodes: 9000
   - name: complex

@@ -225,12 +225,6 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
             at_top(hardest, hardest.bearing_deg, hardest.bearing_step_deg));
   EXPECT_EQ(at_top(to, to.altitude_offset, to.altitude_step),
             at_top(hardest, hardest.altitude_offset, hardest.altitude_step));
-  // Its target moves like the complex one, hovering at level 0 (the basic task) and as fast as complex level
-  // 3's at the top level.
-  EXPECT_EQ(wide.env.target.behavior, complex.env.target.behavior);
-  EXPECT_EQ(wide.env.target.speed, 0.0);
-  EXPECT_NEAR(at_top(to, wide.env.target.speed, to.speed_step),
-              at_top(hardest, complex.env.target.speed, hardest.speed_step), 1e-3);
   EXPECT_EQ(wide.env.camera.supersampling, 4);
   EXPECT_EQ(complex.env.camera.supersampling, 4);
   for (const run::RunConfig* stage : {&basic, &wide, &complex}) {
