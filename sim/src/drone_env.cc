@@ -22,6 +22,11 @@ const char* ActionName(int action) {
 
 int VectorObservationSize(const EnvConfig& config) { return kFlightReadings + (config.observation.range_rate ? 1 : 0); }
 
+int NumObstaclesAtLevel(const EnvConfig& config, int level) {
+  const int levels_below_top = config.curriculum.max_level - std::clamp(level, 0, config.curriculum.max_level);
+  return std::max(0, config.scene.num_obstacles - config.curriculum.obstacles_step * levels_below_top);
+}
+
 DroneEnv::DroneEnv(const EnvConfig& config)
     : config_(config),
       level_(config.curriculum.level),
@@ -66,7 +71,9 @@ Observation DroneEnv::ResetImpl(uint64_t seed, const Scene* scene) {
   KeepClear keep;
   keep.points = target_.waypoints();
   keep.points.push_back(start);
-  scene_ = scene ? *scene : GenerateScene(config_.scene, keep, rng_);
+  SceneConfig scene_at_level = config_.scene;
+  scene_at_level.num_obstacles = NumObstaclesAtLevel(config_, level_);
+  scene_ = scene ? *scene : GenerateScene(scene_at_level, keep, rng_);
 
   world_.SetScene(scene_);
   world_.ResetAgent(start, yaw);

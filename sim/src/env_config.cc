@@ -115,6 +115,8 @@ void CurriculumConfig::Validate() const {
   ConfigCheck(altitude_offset >= 0, "altitude_offset", Str(altitude_offset), "must be >= 0");
   ConfigCheck(altitude_step >= 0, "altitude_step", Str(altitude_step), "must be >= 0");
   ConfigCheck(speed_step >= 0, "speed_step", Str(speed_step), "must be >= 0");
+  ConfigCheck(obstacles_step >= 0 && obstacles_step <= 1000, "obstacles_step", std::to_string(obstacles_step),
+              "must be in [0, 1000]");
 }
 
 void RewardConfig::Validate() const {

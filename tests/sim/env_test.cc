@@ -300,6 +300,31 @@ TEST_F(EnvTest, HittingAnObstacleEndsTheEpisodeWithMinus100) {
   EXPECT_THROW(env.Step(0), std::logic_error);
 }
 
+TEST_F(EnvTest, ObstaclesGrowInNumberWithTheCurriculumLevelUpToTheScenesCount) {
+  EnvConfig config;
+  config.scene.kind = "complex";
+  config.scene.num_obstacles = 12;
+  config.curriculum.max_level = 3;
+  EXPECT_EQ(NumObstaclesAtLevel(config, 0), 12);  // by default every level has them all
+  config.curriculum.obstacles_step = 5;
+  EXPECT_EQ(NumObstaclesAtLevel(config, 3), 12);
+  EXPECT_EQ(NumObstaclesAtLevel(config, 2), 7);
+  EXPECT_EQ(NumObstaclesAtLevel(config, 1), 2);
+  EXPECT_EQ(NumObstaclesAtLevel(config, 0), 0);
+  EXPECT_EQ(NumObstaclesAtLevel(config, 9), 12);  // levels clamp as set_curriculum_level() clamps them
+
+  DroneEnv env(config);
+  env.set_curriculum_level(0);
+  env.Reset(11);
+  EXPECT_TRUE(env.scene().obstacles.empty());
+  env.set_curriculum_level(2);
+  env.Reset(11);
+  EXPECT_GE(env.scene().obstacles.size(), 7u);  // an obstacle is one piece or more (a gate: three)
+  env.set_curriculum_level(3);
+  env.Reset(11);
+  EXPECT_GE(env.scene().obstacles.size(), 12u);
+}
+
 TEST_F(EnvTest, LeavingTheGeofenceEndsTheEpisodeWithMinus100) {
   EnvConfig config;
   config.geofence.max_altitude = 8;

@@ -39,6 +39,10 @@ const char* ActionName(int action);
 // distance's change over the last step follows them.
 inline constexpr int kFlightReadings = 10;
 int VectorObservationSize(const EnvConfig& config);
+// How many obstacles a complex scene generated at this curriculum level holds:
+// scene.num_obstacles at max_level, curriculum.obstacles_step fewer per level
+// below it, never fewer than none.
+int NumObstaclesAtLevel(const EnvConfig& config, int level);
 
 struct Observation {
   RgbdFrame camera;

@@ -159,7 +159,8 @@ struct TargetConfig {
   void Validate() const;
 };
 
-// The target's spawn distance, bearing and speed widen with the level.
+// The target's spawn distance, bearing and speed widen with the level, and
+// the obstacles can grow in number with it.
 struct CurriculumConfig {
   int level = 0;
   int max_level = 6;
@@ -172,6 +173,10 @@ struct CurriculumConfig {
   double altitude_offset = 1.0;    // ± m at level 0
   double altitude_step = 1.0;      // added per level
   double speed_step = 0.3;         // m/s added to the target speed per level
+  // Complex scenes: each level below max_level has this many obstacles fewer
+  // (at least none), so max_level has scene.num_obstacles. 0: every level has
+  // them all.
+  int obstacles_step = 0;
   template <typename A> void Serialize(A* a) {
     a->Visit("level", &level);
     a->Visit("max_level", &max_level);
@@ -184,6 +189,7 @@ struct CurriculumConfig {
     a->Visit("altitude_offset", &altitude_offset);
     a->Visit("altitude_step", &altitude_step);
     a->Visit("speed_step", &speed_step);
+    a->Visit("obstacles_step", &obstacles_step);
   }
   void Validate() const;
 };
