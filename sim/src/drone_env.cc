@@ -161,6 +161,7 @@ StepResult DroneEnv::Step(int action) {
   }
   result.reward += r.progress_reward * (distance_ - result.info.distance);
   result.reward += r.altitude_progress_reward * (altitude_gap_ - std::abs(result.info.altitude_gap));
+  result.reward -= r.step_cost;
   range_rate_ = result.info.distance - distance_;
   distance_ = result.info.distance;
   altitude_gap_ = std::abs(result.info.altitude_gap);

@@ -132,6 +132,8 @@ void RewardConfig::Validate() const {
               "must be in [0, 100]");
   ConfigCheck(altitude_progress_reward >= 0 && altitude_progress_reward <= 100, "altitude_progress_reward",
               Str(altitude_progress_reward), "must be in [0, 100]");
+  // At 1 per step a crash (−100) already beats flying on for 100 steps at γ = 0.99.
+  ConfigCheck(step_cost >= 0 && step_cost < 1, "step_cost", Str(step_cost), "must be in [0, 1)");
 }
 
 void GeofenceConfig::Validate() const {

@@ -135,6 +135,36 @@ TEST_F(EnvTest, ProgressRewardPaysForEachMetreOfApproachOnEveryStep) {
       << "flying away is paid for";
 }
 
+TEST_F(EnvTest, StepCostIsPaidOnEveryStepTheTerminalOneToo) {
+  EnvConfig config;
+  config.reward.shaping_scale = 0.1;
+  config.reward.progress_reward = 1.0;
+  config.reward.clip_shaping_at_zero = true;
+  config.curriculum.bearing_deg = 0;  // straight ahead: flying forward intercepts
+  EnvConfig costly = config;
+  costly.reward.step_cost = 0.4;
+  DroneEnv free_env(config);
+  DroneEnv costly_env(costly);
+  free_env.Reset(4, Scene{});
+  costly_env.Reset(4, Scene{});
+  double free_return = 0;
+  double costly_return = 0;
+  StepResult a;
+  StepResult b;
+  int steps = 0;
+  do {
+    a = free_env.Step(static_cast<int>(Action::kForward));
+    b = costly_env.Step(static_cast<int>(Action::kForward));
+    ++steps;
+    ASSERT_EQ(a.info.distance, b.info.distance) << "the cost changes rewards, not the flight";
+    EXPECT_NEAR(b.reward, a.reward - 0.4, 1e-12) << "step " << steps;
+    free_return += a.reward;
+    costly_return += b.reward;
+  } while (!a.terminated && !a.truncated);
+  ASSERT_EQ(b.info.termination, Termination::kIntercepted);
+  EXPECT_NEAR(costly_return, free_return - 0.4 * steps, 1e-9) << "an episode pays per step it lasts";
+}
+
 TEST_F(EnvTest, AltitudeProgressRewardPaysForEachMetreTheAltitudeGapShrank) {
   EnvConfig config;
   config.reward.shaping_scale = 0.1;

@@ -229,6 +229,14 @@ struct RewardConfig {
   // policy never learned which way to climb (docs/table1.md, session 33).
   // 0 = the paper.
   double altitude_progress_reward = 0.0;
+  // Subtracted from every step's reward, terminal ones too, so an episode
+  // pays step_cost per step it lasts. The time limit truncates (the learner
+  // bootstraps), so without it waiting for a moving target to come close
+  // costs only the capped shaping, ~0.15 per step, ≈ −15 at γ = 0.99
+  // against −100 for a crash, and the progress term pays the same for the
+  // target's approach as for the agent's: a complex-stage policy learned to
+  // wait (docs/table1.md, session 37). 0 = the paper.
+  double step_cost = 0.0;
   template <typename A> void Serialize(A* a) {
     a->Visit("kind", &kind);
     a->Visit("phi", &phi);
@@ -242,6 +250,7 @@ struct RewardConfig {
     a->Visit("clip_shaping_at_zero", &clip_shaping_at_zero);
     a->Visit("progress_reward", &progress_reward);
     a->Visit("altitude_progress_reward", &altitude_progress_reward);
+    a->Visit("step_cost", &step_cost);
   }
   void Validate() const;
 };
