@@ -32,7 +32,8 @@
 # why). The no-cascade rows keep that scale and the approach term but replace
 # the cascade by the reference code's −1 − 0.1·d. Paper_Reward is
 # Dueling_Double_Ours with the reward exactly as printed (eqs. 1–3 at full
-# scale, no cap, no approach term).
+# scale, no cap, no approach term). In the complex stage every other row also
+# pays 0.5 per step (see the stage).
 seeds: [1, 2]
 # A done run keeps its weights, marks and CSVs; its replay checkpoints and
 # experience log (~2.5 GB) only served to resume it.
@@ -93,10 +94,19 @@ stages:
           learner.learning_rate_final=1e-4, env.max_steps=150]
     init_from: basic
     max_episodes: 9000
+  # Every complex step costs 0.5 (env.reward.step_cost, since v13). Without
+  # it the complex stage learned to wait for the moving target to come near:
+  # the time limit truncates, so to the learner waiting cost ~−15 against
+  # −100 for a crash, and 67–72 of 100 mark episodes ran out the clock. From
+  # the same basic_wide weights (seed 1) the marks went from 23 / 21 / 25%
+  # to 23 / 28 / 32%, time limits to 54–67, collisions from 6–8 to 10–18
+  # (docs/table1.md, session 38). Paper_Reward keeps the paper's reward,
+  # whose full-scale shaping (−2 per step far from the target) already pays
+  # for time; a method's own set wins over a stage's.
   - name: complex
     config: ../configs/complex.yaml
     set: [replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5,
-          learner.learning_rate=5e-5, learner.learning_rate_final=5e-5]
+          learner.learning_rate=5e-5, learner.learning_rate_final=5e-5, env.reward.step_cost=0.5]
     init_from: basic_wide
     max_episodes: 4500
     marks: [3500, 4000, 4500]
@@ -112,7 +122,7 @@ methods:
     set: [learner.algorithm=double_dueling, env.reward.kind=no_cascade]
   - name: Paper_Reward
     set: [learner.algorithm=double_dueling, env.reward.kind=cascade, env.reward.shaping_scale=1,
-          env.reward.clip_shaping_at_zero=false, env.reward.progress_reward=0]
+          env.reward.clip_shaping_at_zero=false, env.reward.progress_reward=0, env.reward.step_cost=0]
   - name: Dueling_Ours
     set: [learner.algorithm=dueling, env.reward.kind=cascade]
   - name: Double_Ours

@@ -115,8 +115,10 @@ run::RunConfig ExperimentRunConfig(const ExperimentSpec& spec, const ExperimentM
   run::RunConfig config;
   ApplyConfigFile(stage.config, &config);
   if (!method.config.empty()) ApplyConfigFile(method.config, &config);
-  ApplyOverrides(method.set, &config);
+  // The method's set comes last: a row is defined by its algorithm and reward, so a row like
+  // Paper_Reward keeps its reward in a stage that changes the reward of every other row.
   ApplyOverrides(stage.set, &config);
+  ApplyOverrides(method.set, &config);
   config.actor.seed = config.learner.seed = config.replay.table.seed = seed;
   config.training.max_episodes = stage.max_episodes;
   config.training.checkpoint_at_episodes = stage.EvaluatedMarks();

@@ -181,6 +181,23 @@ TEST_F(ExperimentTest, ARunConfigDerivesTheNetworksInputsFromItsOverrides) {
   EXPECT_EQ(rate.model.vector_scale.size(), size_t{sim::kFlightReadings + 1});
 }
 
+// A stage may change a key for every row, and a method that sets the key itself keeps its own value (the
+// Paper_Reward row keeps the paper's reward where the complex stage adds a step cost).
+TEST_F(ExperimentTest, AMethodsOwnSettingWinsOverItsStages) {
+  WriteFile(spec_, "seeds: [3]\nstages:\n  - {name: basic, config: basic.yaml, max_episodes: 10}\n"
+                   "  - {name: costly, config: basic.yaml, max_episodes: 10, set: [env.reward.step_cost=0.5,"
+                   " learner.gamma=0.9]}\n"
+                   "methods:\n  - {name: A}\n  - {name: Free, set: [env.reward.step_cost=0]}\n");
+  const launcher::ExperimentSpec spec = launcher::LoadExperimentSpec(spec_);
+  const auto config = [&](size_t method, size_t stage) {
+    return launcher::ExperimentRunConfig(spec, spec.methods[method], spec.stages[stage], 3, "");
+  };
+  EXPECT_EQ(config(0, 0).env.reward.step_cost, 0.0);
+  EXPECT_EQ(config(0, 1).env.reward.step_cost, 0.5) << "the stage's set applies";
+  EXPECT_EQ(config(1, 1).env.reward.step_cost, 0.0) << "the method's set wins";
+  EXPECT_EQ(config(1, 1).learner.gamma, 0.9) << "and the rest of the stage's set stays";
+}
+
 // The shipped Table I spec loads with every run config of its grid, and its
 // stages are what docs/table1.md says they are.
 TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
@@ -246,6 +263,14 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(complex.learner.learning_rate, basic.learner.learning_rate_final);
   EXPECT_EQ(complex.learner.learning_rate_final, basic.learner.learning_rate_final);
   EXPECT_EQ(complex.replay.table.samples_per_insert, 8);
+  // Only the complex stage charges for time, in every row but the one with the paper's reward.
+  EXPECT_EQ(basic.env.reward.step_cost, 0.0);
+  EXPECT_EQ(wide.env.reward.step_cost, 0.0);
+  EXPECT_EQ(complex.env.reward.step_cost, 0.5);
+  for (const launcher::ExperimentMethod& method : spec.methods) {
+    const run::RunConfig row = launcher::ExperimentRunConfig(spec, method, spec.stages[2], 1, "checkpoint-of-basic_wide");
+    EXPECT_EQ(row.env.reward.step_cost, method.name == "Paper_Reward" ? 0.0 : 0.5) << method.name;
+  }
 }
 
 TEST_F(ExperimentTest, InitFromANetworkThatDoesNotFitIsRefusedNamingBothShapes) {

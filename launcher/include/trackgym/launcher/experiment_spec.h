@@ -6,8 +6,9 @@
 // counts ("marks") are evaluated greedily and tabulated.
 //
 // One run's config, in order: the stage's config file, the method's config
-// file (an overlay: only the keys it names change), the method's `set`, the
-// stage's `set`, then what the runner fixes itself: the seed keys,
+// file (an overlay: only the keys it names change), the stage's `set`, the
+// method's `set` (a method's own settings win), then what the runner fixes
+// itself: the seed keys,
 // training.max_episodes, training.checkpoint_at_episodes (the stage's marks
 // and max_episodes) and, for a stage with `init_from`, training.init_from.
 //
