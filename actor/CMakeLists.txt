@@ -11,6 +11,7 @@ trackgym_strict_warnings(trackgym_actor_config)
 
 add_library(trackgym_actor STATIC
   src/episode_level.cc
+  src/episode_target.cc
   src/episode_runner.cc
   src/frame_history.cc
   src/observation_encoder.cc

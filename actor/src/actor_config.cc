@@ -27,6 +27,8 @@ void ActorConfig::Validate() const {
   ConfigCheck(status_period_s > 0, "status_period_s", std::to_string(status_period_s), "must be > 0");
   ConfigCheck(lower_level_share >= 0 && lower_level_share <= 1, "lower_level_share",
               std::to_string(lower_level_share), "must be in [0, 1]");
+  ConfigCheck(hovering_target_share >= 0 && hovering_target_share <= 1, "hovering_target_share",
+              std::to_string(hovering_target_share), "must be in [0, 1]");
   ConfigCheck(zstd_level >= 1 && zstd_level <= 19, "zstd_level", std::to_string(zstd_level), "must be in [1, 19]");
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "trackgym/actor/episode_level.h"
+#include "trackgym/actor/episode_target.h"
 #include "trackgym/actor/run_seeds.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/policy/weights_message.h"
@@ -149,6 +150,7 @@ bool ActorService::RunEpisode(const StopToken& stop) {
   FollowCurriculum();
   const uint64_t episode_seed = EpisodeSeed(config_.actor.seed, options_.actor_id, static_cast<uint64_t>(episodes_));
   runner_.env().set_curriculum_level(EpisodeLevel(level_, config_.actor.lower_level_share, episode_seed));
+  runner_.env().set_target_hovers(EpisodeTargetHovers(config_.actor.hovering_target_share, episode_seed));
   const uint64_t episode_id = next_episode_id_++;
   EpisodeHooks hooks;
   hooks.before_act = [this] {

@@ -66,7 +66,7 @@ Observation DroneEnv::ResetImpl(uint64_t seed, const Scene* scene) {
   const double altitude =
       std::clamp(start.z() + Uniform(rng_, -altitude_spread, altitude_spread), 1.5, ceiling);
   const Eigen::Vector3d target_start(distance * std::cos(bearing), distance * std::sin(bearing), altitude);
-  target_.Reset(target_start, config_.target.speed + c.speed_step * level_, rng_);
+  target_.Reset(target_start, target_hovers_ ? 0.0 : config_.target.speed + c.speed_step * level_, rng_);
 
   KeepClear keep;
   keep.points = target_.waypoints();

@@ -7,6 +7,7 @@
 
 #include "trackgym/actor/actor_config.h"
 #include "trackgym/actor/episode_level.h"
+#include "trackgym/actor/episode_target.h"
 #include "trackgym/actor/frame_history.h"
 #include "trackgym/actor/observation_encoder.h"
 #include "trackgym/actor/run_seeds.h"
@@ -62,6 +63,40 @@ TEST(EpisodeLevelTest, TheShareOfEpisodesRehearsesTheLowerLevelsUniformly) {
   EXPECT_NEAR(count[3] / double(kEpisodes), 0.6, 0.012);
   for (int level = 0; level < 3; ++level) EXPECT_NEAR(count[level] / double(kEpisodes), 0.4 / 3, 0.009) << level;
   for (uint64_t e = 0; e < 200; ++e) EXPECT_LT(EpisodeLevel(2, 1.0, EpisodeSeed(7, 1, e)), 2);
+}
+
+// A share p of episodes with a hovering target, drawn apart from the level's draw; the same seed gives the
+// same answer.
+TEST(EpisodeTargetTest, TheShareOfEpisodesHasAHoveringTargetIndependentlyOfTheirLevel) {
+  constexpr int kEpisodes = 40000;
+  int hovering = 0, lower = 0, hovering_at_lower = 0;
+  for (uint64_t e = 0; e < kEpisodes; ++e) {
+    const uint64_t seed = EpisodeSeed(7, 1, e);
+    const bool hovers = EpisodeTargetHovers(0.25, seed);
+    ASSERT_EQ(hovers, EpisodeTargetHovers(0.25, seed));
+    const bool at_lower = EpisodeLevel(3, 0.5, seed) < 3;
+    hovering += hovers;
+    lower += at_lower;
+    hovering_at_lower += hovers && at_lower;
+  }
+  // Binomial standard deviations: 0.0022 for the share over all episodes, 0.0031 over the lower levels'.
+  EXPECT_NEAR(hovering / double(kEpisodes), 0.25, 0.01);
+  EXPECT_NEAR(hovering_at_lower / double(lower), 0.25, 0.013) << "independent of the level's draw";
+  for (uint64_t e = 0; e < 200; ++e) {
+    EXPECT_FALSE(EpisodeTargetHovers(0.0, EpisodeSeed(7, 1, e)));
+    EXPECT_TRUE(EpisodeTargetHovers(1.0, EpisodeSeed(7, 1, e)));
+  }
+}
+
+TEST(ActorConfigTest, AHoveringTargetShareOutsideZeroToOneIsRefusedByName) {
+  ActorConfig c;
+  c.hovering_target_share = -0.1;
+  try {
+    c.Validate();
+    FAIL() << "accepted hovering_target_share -0.1";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("hovering_target_share"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ActorConfigTest, ALowerLevelShareOutsideZeroToOneIsRefusedByName) {

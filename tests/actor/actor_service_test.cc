@@ -286,6 +286,30 @@ TEST_F(ActorServiceTest, EpisodesOfTheLowerLevelShareArePlayedAtEasierLevels) {
   EXPECT_EQ(service.curriculum_level(), 2);
 }
 
+// With hovering_target_share 1 a moving target's episodes are played as if it stood still: the same episodes
+// as at speed 0, which differ from the moving target's.
+TEST_F(ActorServiceTest, EpisodesOfTheHoveringTargetShareHoldTheTargetAtItsStart) {
+  const msg::Weights weights = WeightsOf(ActingModel(TinyConfig()), 7, 1);  // one draw of the initial weights
+  const auto play = [&weights](double speed, double share) {
+    run::RunConfig config = TinyConfig();
+    config.env.target.behavior = "random_waypoints";
+    config.env.target.speed = speed;
+    config.actor.hovering_target_share = share;
+    InProcessLink link;
+    link.Feed(weights);
+    ActorService service(run::EpisodeSections(config), Options(0, 1, 3), &link);
+    StopToken stop;
+    EXPECT_EQ(service.Run(stop), 0);
+    std::vector<std::pair<double, uint32_t>> episodes;
+    for (const auto& r : link.results()) episodes.emplace_back(r.episode_return(), r.steps());
+    return episodes;
+  };
+  const auto standing = play(0.0, 0.0);
+  ASSERT_EQ(standing.size(), 3u);
+  EXPECT_EQ(play(2.0, 1.0), standing);
+  EXPECT_NE(play(2.0, 0.0), standing) << "the target's motion shows in these episodes";
+}
+
 // The replay server's flow control answers kTimeout while it has no room:
 // the sequence is offered again, never dropped.
 TEST_F(ActorServiceTest, OffersASequenceAgainWhileFlowControlHoldsItBack) {

@@ -355,6 +355,39 @@ TEST_F(EnvTest, ObstaclesGrowInNumberWithTheCurriculumLevelUpToTheScenesCount) {
   EXPECT_GE(env.scene().obstacles.size(), 12u);
 }
 
+TEST_F(EnvTest, AHoveringTargetEpisodeIsTheMovingOneWithTheTargetHeldAtItsStart) {
+  EnvConfig config;
+  config.scene.kind = "complex";
+  config.scene.num_obstacles = 12;
+  config.target.behavior = "random_waypoints";
+  config.target.speed = 1.1;
+  config.curriculum.min_distance = 20;  // out of reach for the 10 steps below
+  config.curriculum.max_distance = 25;
+  DroneEnv moving(config);
+  DroneEnv hovering(config);
+  hovering.set_target_hovers(true);
+  moving.Reset(5);
+  hovering.Reset(5);
+  const Eigen::Vector3d start = hovering.target().position();
+  EXPECT_EQ(moving.target().position(), start) << "the same spawn";
+  EXPECT_EQ(moving.target().waypoints(), hovering.target().waypoints()) << "the same path kept clear";
+  ASSERT_EQ(moving.scene().obstacles.size(), hovering.scene().obstacles.size());
+  for (size_t i = 0; i < moving.scene().obstacles.size(); ++i) {
+    EXPECT_EQ(moving.scene().obstacles[i].center, hovering.scene().obstacles[i].center) << "the same scene";
+  }
+  for (int t = 0; t < 10; ++t) {
+    ASSERT_FALSE(hovering.Step(static_cast<int>(Action::kYawLeft)).terminated);
+    ASSERT_FALSE(moving.Step(static_cast<int>(Action::kYawLeft)).terminated) << "step " << t;
+  }
+  EXPECT_EQ(hovering.target().position(), start) << "it hovers";
+  EXPECT_GT((moving.target().position() - start).norm(), 4.0) << "1.1 m/s for 5 s";
+
+  hovering.set_target_hovers(false);
+  hovering.Reset(5);
+  for (int t = 0; t < 10; ++t) hovering.Step(static_cast<int>(Action::kYawLeft));
+  EXPECT_EQ(hovering.target().position(), moving.target().position()) << "until it is switched off";
+}
+
 TEST_F(EnvTest, LeavingTheGeofenceEndsTheEpisodeWithMinus100) {
   EnvConfig config;
   config.geofence.max_altitude = 8;

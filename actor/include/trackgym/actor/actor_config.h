@@ -35,6 +35,9 @@ struct ActorConfig {
   // Above curriculum level 0, this share of episodes is played at an easier
   // level, uniformly from those below the current one (episode_level.h).
   double lower_level_share = 0.0;
+  // This share of episodes has a hovering target whatever
+  // env.target.behavior says (episode_target.h).
+  double hovering_target_share = 0.0;
 
   template <typename A> void Serialize(A* a) {
     a->Visit("sequence_length", &sequence_length);
@@ -52,6 +55,7 @@ struct ActorConfig {
     a->Visit("seed", &seed);
     a->Visit("zstd_level", &zstd_level);
     a->Visit("lower_level_share", &lower_level_share);
+    a->Visit("hovering_target_share", &hovering_target_share);
   }
   void Validate() const;
 

@@ -7,7 +7,9 @@
 //  - plays episodes (EpisodeRunner) with ε from its Ape-X schedule, each
 //    seeded from actor.seed, the actor id and the episode count
 //    (run_seeds.h), at the newest curriculum level published or, for
-//    actor.lower_level_share of them, an easier one (episode_level.h);
+//    actor.lower_level_share of them, an easier one (episode_level.h), and
+//    for actor.hovering_target_share of them with the target hovering
+//    (episode_target.h);
 //  - before every action applies the newest weights waiting, if newer than
 //    the ones it acts with (WeightsFollower: versions within one learner
 //    incarnation, any version of a new learner); weights that do not fit the

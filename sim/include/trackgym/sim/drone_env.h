@@ -79,6 +79,11 @@ class DroneEnv {
   // Takes effect at the next Reset(); clamped to [0, max_level].
   void set_curriculum_level(int level);
   int curriculum_level() const { return level_; }
+  // Takes effect at the next Reset() and holds until changed: the target
+  // hovers at its start whatever env.target.behavior says. The episode is
+  // otherwise the one its seed gives (spawn, waypoints kept clear, scene).
+  void set_target_hovers(bool hovers) { target_hovers_ = hovers; }
+  bool target_hovers() const { return target_hovers_; }
 
   const EnvConfig& config() const { return config_; }
   RigidBodyState agent_state() const { return world_.agent_state(); }
@@ -94,6 +99,7 @@ class DroneEnv {
 
   EnvConfig config_;
   int level_;
+  bool target_hovers_ = false;
   PhysicsWorld world_;
   RgbdCamera camera_;
   FlightController controller_;
