@@ -8,7 +8,8 @@ was learned (or lost) while the run trained, from the run's episodes.csv:
 
 Blocks are by the weights version an episode was acted with (the learner's update
 count when the actor last took weights). Prints a table per actor: one row per
-block, one column per level, "success % (episodes)".
+block, one column per level, "success % (episodes)"; episodes over a held target
+(actor.hovering_target_share) in columns of their own, "level N held".
 """
 import argparse
 import collections
@@ -16,16 +17,22 @@ import csv
 import sys
 
 
+def level_label(level):
+    number, held = level
+    return f"level {number} held" if held else f"level {number}"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
     parser.add_argument("--block", type=int, default=1000, help="updates per row")
-    parser.add_argument("--csv", help="also write updates_from,actor,level_played,episodes,successes,success_pct")
+    parser.add_argument("--csv", help="also write updates_from,actor,level_played,target_held,episodes,successes,"
+                        "success_pct")
     args = parser.parse_args()
     if args.block <= 0:
         sys.exit("--block must be positive")
 
-    counts = collections.defaultdict(lambda: [0, 0])  # (block, actor, level) -> [episodes, successes]
+    counts = collections.defaultdict(lambda: [0, 0])  # (block, actor, level label) -> [episodes, successes]
     path = f"{args.run_dir}/episodes.csv"
     try:
         f = open(path)
@@ -33,8 +40,9 @@ def main():
         sys.exit(f"{path}: {e.strerror}")
     with f:
         for row in csv.DictReader(f):
-            key = (int(row["weights_version"]) // args.block * args.block, int(row["actor"]),
-                   int(row["curriculum_level"]))
+            level = int(row["curriculum_level"])
+            held = row.get("target_hovered") == "1"  # runs before the column have none held
+            key = (int(row["weights_version"]) // args.block * args.block, int(row["actor"]), (level, held))
             counts[key][0] += 1
             counts[key][1] += int(row["success"])
     if not counts:
@@ -44,7 +52,7 @@ def main():
     levels = sorted({k[2] for k in counts})
     for actor in sorted({k[1] for k in counts}):
         print(f"\nactor {actor}: success % (episodes) by level played\n")
-        print("| updates | " + " | ".join(f"level {level}" for level in levels) + " |")
+        print("| updates | " + " | ".join(level_label(level) for level in levels) + " |")
         print("| --- |" + " --- |" * len(levels))
         for block in blocks:
             cells = []
@@ -56,9 +64,10 @@ def main():
     if args.csv:
         with open(args.csv, "w", newline="") as f:
             out = csv.writer(f, lineterminator="\n")
-            out.writerow(["updates_from", "actor", "level_played", "episodes", "successes", "success_pct"])
-            for (block, actor, level), (n, s) in sorted(counts.items()):
-                out.writerow([block, actor, level, n, s, round(100 * s / n)])
+            out.writerow(["updates_from", "actor", "level_played", "target_held", "episodes", "successes",
+                          "success_pct"])
+            for (block, actor, (level, held)), (n, s) in sorted(counts.items()):
+                out.writerow([block, actor, level, int(held), n, s, round(100 * s / n)])
 
 
 if __name__ == "__main__":

@@ -176,7 +176,7 @@ void ActorService::PublishResult(uint64_t episode_id, const sim::StepResult& ste
   const bool success = step.info.termination == Termination::kIntercepted;
   successes_ += success ? 1 : 0;
   msg::EpisodeResult r;
-  r.schema_version(msg::WIRE_SCHEMA_VERSION);
+  r.schema_version(msg::EPISODE_RESULT_SCHEMA_VERSION);
   r.actor_id(static_cast<uint32_t>(options_.actor_id));
   r.episode_id(episode_id);
   r.episode_return(step.info.episode_return);
@@ -185,6 +185,7 @@ void ActorService::PublishResult(uint64_t episode_id, const sim::StepResult& ste
   r.termination(static_cast<uint8_t>(step.info.termination));
   r.weights_version(followed_.version());
   r.curriculum_level(static_cast<uint32_t>(runner_.env().curriculum_level()));
+  r.target_hovered(runner_.env().target_hovers());
   if (Status s = link_->PublishEpisodeResult(r); !s.ok()) {
     spdlog::warn("{}: episode result: {}", instance_, s.ToString());
   }

@@ -23,7 +23,8 @@ Status ReadEpisodes(const std::string& csv_path, std::vector<EpisodeRow>* rows, 
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    if (f.size() != 9) {
+    // Runs before the target_hovered column have 9 cells; one resumed across it has both kinds.
+    if (f.size() != 9 && f.size() != 10) {
       ++bad;
       continue;
     }
@@ -34,6 +35,7 @@ Status ReadEpisodes(const std::string& csv_path, std::vector<EpisodeRow>* rows, 
       r.steps = std::stoi(f[4]);
       r.success = f[5] == "1";
       r.curriculum_level = std::stoi(f[7]);
+      r.target_hovered = f.size() == 10 && f[9] == "1";
       rows->push_back(r);
     } catch (const std::exception&) {
       ++bad;

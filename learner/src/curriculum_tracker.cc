@@ -17,14 +17,14 @@ int CurriculumTracker::ScheduledLevel() const {
   return std::min(static_cast<int>(reached), max_level_);
 }
 
-bool CurriculumTracker::Observe(bool success, int level_played) {
+bool CurriculumTracker::Observe(bool success, int level_played, bool of_the_task) {
   ++episodes_;
   if (const int scheduled = ScheduledLevel(); scheduled > level_) {
     level_ = scheduled;
     recent_.clear();
     return true;
   }
-  if (level_played != level_) return false;
+  if (level_played != level_ || !of_the_task) return false;
   recent_.push_back(success);
   if (static_cast<int>(recent_.size()) > schedule_.window) recent_.pop_front();
   if (!schedule_.enabled || level_ >= max_level_ || static_cast<int>(recent_.size()) < schedule_.window ||

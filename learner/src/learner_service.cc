@@ -72,7 +72,7 @@ LearnerService::LearnerService(const LearnerServiceConfig& config, std::string r
   const bool new_episodes_file = !fs::exists(run_dir_ + "/episodes.csv");
   episodes_csv_.emplace(run_dir_ + "/episodes.csv");
   if (new_episodes_file) {
-    episodes_csv_->Append("time_s,actor,episode_id,return,steps,success,termination,curriculum_level,weights_version");
+    episodes_csv_->Append("time_s,actor,episode_id,return,steps,success,termination,curriculum_level,weights_version,target_hovered");
   }
 }
 
@@ -221,10 +221,10 @@ void LearnerService::DrainEpisodeResults() {
     row << Seconds(Clock::now() - start_) << ',' << r.actor_id() << ',' << r.episode_id() << ','
         << r.episode_return() << ',' << r.steps() << ',' << (r.success() ? 1 : 0) << ','
         << TerminationName(static_cast<Termination>(r.termination())) << ',' << r.curriculum_level() << ','
-        << r.weights_version();
+        << r.weights_version() << ',' << (r.target_hovered() ? 1 : 0);
     episodes_csv_->Append(row.str());
     ++episodes_;
-    if (curriculum_.Observe(r.success(), static_cast<int>(r.curriculum_level()))) {
+    if (curriculum_.Observe(r.success(), static_cast<int>(r.curriculum_level()), !r.target_hovered())) {
       spdlog::info("curriculum level {} (after {} episodes)", curriculum_.level(), curriculum_.episodes());
       PublishCurriculum();
       SaveTrainingState();

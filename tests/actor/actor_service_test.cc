@@ -287,9 +287,13 @@ TEST_F(ActorServiceTest, EpisodesOfTheLowerLevelShareArePlayedAtEasierLevels) {
 }
 
 // With hovering_target_share 1 a moving target's episodes are played as if it stood still: the same episodes
-// as at speed 0, which differ from the moving target's.
+// as at speed 0, which differ from the moving target's; their results say the target was held.
 TEST_F(ActorServiceTest, EpisodesOfTheHoveringTargetShareHoldTheTargetAtItsStart) {
   const msg::Weights weights = WeightsOf(ActingModel(TinyConfig()), 7, 1);  // one draw of the initial weights
+  struct Played {
+    std::vector<std::pair<double, uint32_t>> episodes;  // return, steps
+    int held = 0;
+  };
   const auto play = [&weights](double speed, double share) {
     run::RunConfig config = TinyConfig();
     config.env.target.behavior = "random_waypoints";
@@ -300,14 +304,22 @@ TEST_F(ActorServiceTest, EpisodesOfTheHoveringTargetShareHoldTheTargetAtItsStart
     ActorService service(run::EpisodeSections(config), Options(0, 1, 3), &link);
     StopToken stop;
     EXPECT_EQ(service.Run(stop), 0);
-    std::vector<std::pair<double, uint32_t>> episodes;
-    for (const auto& r : link.results()) episodes.emplace_back(r.episode_return(), r.steps());
-    return episodes;
+    Played played;
+    for (const auto& r : link.results()) {
+      played.episodes.emplace_back(r.episode_return(), r.steps());
+      played.held += r.target_hovered() ? 1 : 0;
+    }
+    return played;
   };
-  const auto standing = play(0.0, 0.0);
-  ASSERT_EQ(standing.size(), 3u);
-  EXPECT_EQ(play(2.0, 1.0), standing);
-  EXPECT_NE(play(2.0, 0.0), standing) << "the target's motion shows in these episodes";
+  const Played standing = play(0.0, 0.0);
+  ASSERT_EQ(standing.episodes.size(), 3u);
+  EXPECT_EQ(standing.held, 0);
+  const Played held = play(2.0, 1.0);
+  EXPECT_EQ(held.episodes, standing.episodes);
+  EXPECT_EQ(held.held, 3);
+  const Played moving = play(2.0, 0.0);
+  EXPECT_NE(moving.episodes, standing.episodes) << "the target's motion shows in these episodes";
+  EXPECT_EQ(moving.held, 0);
 }
 
 // The replay server's flow control answers kTimeout while it has no room:

@@ -202,6 +202,17 @@ TEST(TelemetryValidation, EpisodeResults) {
   EXPECT_EQ(ValidateEpisodeResult(result).message(), "unknown termination");
 }
 
+// Episode results changed layout (target_hovered) while sequences did not:
+// an earlier build's results are refused, its sequences still accepted.
+TEST(TelemetryValidation, AnEarlierBuildsEpisodeResultIsRefusedButNotItsSequences) {
+  auto result = MakeEpisodeResult(1, 1);
+  result.schema_version(1);
+  EXPECT_EQ(ValidateEpisodeResult(result).message(), "bad schema version");
+  msg::Sequence sequence = MakeSequence(1, 1);
+  ASSERT_EQ(sequence.schema_version(), 1u);
+  EXPECT_TRUE(ValidateSequence(sequence).ok());
+}
+
 TEST(ExperienceAcksValidation, EachActorAtMostOnceAndABoundedCount) {
   EXPECT_TRUE(ValidateExperienceAcks(MakeExperienceAcks(1, 3)).ok());
   auto acks = MakeExperienceAcks(1, 3);

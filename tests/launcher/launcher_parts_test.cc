@@ -158,13 +158,17 @@ TEST(LearningCurvesTest, ReadsEpisodesSkippingMalformedLinesAndPlotsBothCurves) 
           << ",intercepted,0,5\n";
     }
     csv << "garbage line\n1,2,3,not-a-number,5,1,x,0,1\n";
+    csv << "150,1,300,-80,150,0,time_limit,2,7,1\n";  // resumed on a build that marks held targets
   }
   std::vector<EpisodeRow> rows;
   int skipped = 0;
   ASSERT_TRUE(ReadEpisodes(dir.path() + "/episodes.csv", &rows, &skipped).ok());
-  EXPECT_EQ(rows.size(), 300u);
+  EXPECT_EQ(rows.size(), 301u);
   EXPECT_EQ(skipped, 2);
   EXPECT_TRUE(rows[0].success);
+  EXPECT_FALSE(rows[0].target_hovered);
+  EXPECT_TRUE(rows[300].target_hovered);
+  EXPECT_EQ(rows[300].curriculum_level, 2);
   EXPECT_DOUBLE_EQ(rows[1].episode_return, -119.0);
   ASSERT_TRUE(PlotLearningCurves(rows, dir.path()).ok());
   for (const char* name : {"reward.png", "success.png"}) {

@@ -48,6 +48,20 @@ TEST(CurriculumTrackerTest, ResultsFromOtherLevelsDoNotCount) {
   EXPECT_EQ(t.level(), 3);
 }
 
+TEST(CurriculumTrackerTest, RehearsalsOfAnotherTaskCountAsEpisodesButNotTowardsTheRate) {
+  CurriculumSchedule s = Schedule(0.5, 2);
+  s.raise_by_episodes = {4};
+  CurriculumTracker t(s, 0, 6);
+  EXPECT_FALSE(t.Observe(true, 0, /*of_the_task=*/false));
+  EXPECT_FALSE(t.Observe(true, 0, /*of_the_task=*/false));
+  EXPECT_EQ(t.level(), 0) << "two successes that were not the task's";
+  EXPECT_DOUBLE_EQ(t.success_rate(), 0);
+  EXPECT_FALSE(t.Observe(false, 0));
+  EXPECT_EQ(t.episodes(), 3u);
+  EXPECT_TRUE(t.Observe(false, 0, /*of_the_task=*/false)) << "the 4th episode of the run, by the schedule";
+  EXPECT_EQ(t.level(), 1);
+}
+
 TEST(CurriculumTrackerTest, NeverPassesMaxLevelOrMovesWhenDisabled) {
   CurriculumTracker top(Schedule(0.5, 1), 6, 6);
   EXPECT_FALSE(top.Observe(true, 6));

@@ -11,6 +11,7 @@
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "child_process.h"
@@ -126,6 +127,7 @@ msg::EpisodeResult Episode(uint64_t id, bool success) {
   msg::EpisodeResult r = testing::MakeEpisodeResult(3, id);
   r.success(success);
   r.curriculum_level(0);
+  r.target_hovered(false);
   return r;
 }
 
@@ -265,6 +267,36 @@ TEST_F(LearnerServiceTest, EpisodeResultsAreRecordedRaiseTheCurriculumMarkCheckp
   EXPECT_TRUE(fs::exists(dir_.path() + "/marks/episodes-3/MANIFEST"));
   const std::string csv = testing::ReadTextFile(dir_.path() + "/episodes.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6) << csv;
+}
+
+TEST_F(LearnerServiceTest, HeldTargetEpisodesAreMarkedInTheEpisodesFileAndDoNotRaiseTheCurriculum) {
+  run::RunConfig config = SampleModelConfig();
+  config.env.curriculum.max_level = 2;
+  config.training.curriculum.window = 2;
+  config.training.curriculum.success_threshold = 0.5;
+  config.training.max_episodes = 4;
+  InProcessLink link;
+  LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
+  for (uint64_t i = 0; i < 3; ++i) {
+    msg::EpisodeResult held = Episode(i, true);
+    held.target_hovered(true);
+    link.Feed(held);
+  }
+  link.Feed(Episode(3, false));
+  RunToTheEnd(service);
+
+  EXPECT_EQ(service.episodes(), 4);
+  EXPECT_EQ(link.curricula().back().level(), 0u) << "three successes over a held target are not the task's";
+  const std::string csv = testing::ReadTextFile(dir_.path() + "/episodes.csv");
+  EXPECT_NE(csv.find(",target_hovered\n"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4) << csv;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  for (const char* last_cell : {",1", ",1", ",1", ",0"}) {
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(line.substr(line.rfind(',')), last_cell) << line;
+  }
 }
 
 TEST_F(LearnerServiceTest, AResumedServiceContinuesFromItsCheckpointEpisodesAndCurriculum) {

@@ -152,7 +152,7 @@ msg::PriorityUpdate MakePriorityUpdate(uint64_t seed, uint64_t index, uint32_t c
 msg::EpisodeResult MakeEpisodeResult(uint64_t seed, uint64_t index) {
   SplitMix64 rng(seed, index);
   msg::EpisodeResult r;
-  r.schema_version(msg::WIRE_SCHEMA_VERSION);
+  r.schema_version(msg::EPISODE_RESULT_SCHEMA_VERSION);
   r.actor_id(static_cast<uint32_t>(seed % 100));
   r.episode_id(index);
   r.episode_return(rng.Uniform(-300, 100));
@@ -161,6 +161,7 @@ msg::EpisodeResult MakeEpisodeResult(uint64_t seed, uint64_t index) {
   r.termination(static_cast<uint8_t>(1 + index % 5));
   r.weights_version(index / 2);
   r.curriculum_level(static_cast<uint32_t>(index % 4));
+  r.target_hovered(index % 5 == 0);
   return r;
 }
 

@@ -52,7 +52,7 @@ const CdrStruct kPriorityUpdate{{U32("schema_version"), Text("learner_id"), Seq(
 const CdrStruct kEpisodeResult{{U32("schema_version"), U32("actor_id"), U64("episode_id"),
                                 U64("episode_return"), U32("steps"), Bool("success"),
                                 U8("termination"), U64("weights_version"),
-                                U32("curriculum_level")}};
+                                U32("curriculum_level"), Bool("target_hovered")}};
 
 const CdrStruct kCurriculum{{U32("schema_version"), U32("level"), U64("success_rate"),
                              U64("episodes")}};

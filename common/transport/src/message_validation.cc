@@ -203,7 +203,7 @@ Status ValidatePriorityUpdate(const msg::PriorityUpdate& u, const BatchLimits& l
 }
 
 Status ValidateEpisodeResult(const msg::EpisodeResult& r) {
-  if (r.schema_version() != msg::WIRE_SCHEMA_VERSION) return Invalid(kBadSchema);
+  if (r.schema_version() != msg::EPISODE_RESULT_SCHEMA_VERSION) return Invalid(kBadSchema);
   if (!std::isfinite(r.episode_return())) return Invalid("non-finite return");
   if (r.termination() > kMaxTermination) return Invalid("unknown termination");
   return Status::Ok();

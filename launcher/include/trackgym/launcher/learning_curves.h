@@ -16,6 +16,7 @@ struct EpisodeRow {
   int steps = 0;
   bool success = false;
   int curriculum_level = 0;
+  bool target_hovered = false;  // a rehearsal over a held target (actor.hovering_target_share)
 };
 
 // Rows of an episodes.csv; a malformed line is skipped and counted in `skipped`.

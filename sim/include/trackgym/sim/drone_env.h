@@ -83,6 +83,7 @@ class DroneEnv {
   // hovers at its start whatever env.target.behavior says. The episode is
   // otherwise the one its seed gives (spawn, waypoints kept clear, scene).
   void set_target_hovers(bool hovers) { target_hovers_ = hovers; }
+  bool target_hovers() const { return target_hovers_; }
 
   const EnvConfig& config() const { return config_; }
   RigidBodyState agent_state() const { return world_.agent_state(); }
