@@ -87,10 +87,15 @@ actor:
   exploration_max_duration: 10
 replay:
   table:
-    # ~12 minutes of experience at this machine's rate (~140 steps/s). With
-    # 4 minutes (30,000), one of two runs met the goal and the other forgot
-    # what it had learned; with 12, also one of two (docs/results.md, runs 4–7).
-    max_steps: 100000
+    # 25,000 sequences of 12 steps (overlapping by half): the last ~7
+    # minutes (~3,500 episodes) of play here, where the rate limiter lets the
+    # actors insert ~63 sequences/s (4 samples per insert at ~7.4 updates of
+    # 32). With 100,000 steps (the last ~2.2 minutes) seed 2 swung between 42
+    # and 96% from minute 16 to 36; with 300,000 it held 90-100% from minute
+    # 16 on, and seed 1 94-100% from minute 11 (docs/results.md, session
+    # 42). The table takes ~1.5 GB in memory and 2.5 GB on disk per replay
+    # checkpoint (a run keeps two).
+    max_steps: 300000
     min_size_to_sample: 200
     # The IS exponent σ reaches 1 (full correction, eq. 9) after 500,000
     # sampled sequences, within an hour here; the default 2,000,000 left it

@@ -36,7 +36,8 @@
 # pays 0.5 per step (see the stage).
 seeds: [1, 2]
 # A done run keeps its weights, marks and CSVs; its replay checkpoints and
-# experience log (~2.5 GB) only served to resume it.
+# experience log (2.5 GB per replay checkpoint, ~3 GB of log an hour) only
+# served to resume it.
 keep_replay: false
 actors: 2
 smoothing: 100
