@@ -21,8 +21,8 @@ PACKAGES=(
   iproute2 procps
   # DDS Security identities (trackgym certs init, trackgym train --secure)
   openssl
-  # the Python module (python/) and its tests
-  python3-dev pybind11-dev python3-numpy python3-pytest
+  # the Python module (python/) and its tests; bench/*.py read run configs
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-yaml
   # fuzzing (bench/fuzz.sh: libFuzzer is clang's)
   clang libclang-rt-14-dev
 )
