@@ -14,14 +14,20 @@ Prints from a run directory (`trackgym train --run-dir DIR`):
     env steps/s, episode length, the sequences/s those episodes gave
     (config.yaml's sequence length and period) and the samples per inserted
     sequence, which the replay rate limiter holds at
-    replay.table.samples_per_insert when the actors are the slower side.
+    replay.table.samples_per_insert when the actors are the slower side;
+  - each periodic replay checkpoint (logs/replay.log): when it ended, its
+    items and duration, and the learner's updates/s while it was written
+    against the minute around it, i.e. the updates it cost.
 
   bench/run_timeline.py runs/seed-study/seed-1 [--interval 2.5]
 """
 import argparse
+import bisect
 import csv
 import json
+import re
 import sys
+from datetime import datetime
 from pathlib import Path
 
 import yaml
@@ -86,6 +92,67 @@ def print_throughput(run, block_s=300):
         print(f"{block * block_s / 60:6.0f} {updates_per_s:10.2f} {wait:12.1f} {steps / span_s:12.1f}"
               f" {episode_steps} {sequences_per_s:12.1f} {ratio}")
 
+LOG_TIME = re.compile(r"^(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d+) ")
+REPLAY_CHECKPOINT = re.compile(r"replay checkpoint \S+ \((\d+) items(?:, ([\d.]+) s)?\)")
+LEARNER_CHECKPOINT = re.compile(r"learner checkpoint \S+/checkpoint-(\d+)$")
+
+
+def log_seconds(line):
+    return datetime.strptime(LOG_TIME.match(line).group(1), "%Y-%m-%d %H:%M:%S.%f").timestamp()
+
+
+def print_replay_checkpoints(run, assumed_s=25.0):
+    """Updates lost to each replay checkpoint. The learner's metrics count
+    run seconds and the logs wall-clock time; the learner's first checkpoint,
+    logged right after its update, ties the two. Checkpoints logged without
+    their duration (before it was logged) are assumed to take `assumed_s`."""
+    replay_log, learner_log = run / "logs" / "replay.log", run / "logs" / "learner.log"
+    if not replay_log.is_file() or not learner_log.is_file():
+        return
+    times, updates = [], []
+    with open(run / "metrics.jsonl") as f:
+        for line in f:
+            m = json.loads(line)
+            times.append(m["time_s"])
+            updates.append(m["updates"])
+    offset = None
+    for line in learner_log.read_text().splitlines():
+        found = LEARNER_CHECKPOINT.search(line)
+        # Metrics rows come every second, so one may skip the update itself.
+        if found and int(found.group(1)) <= updates[-1]:
+            offset = log_seconds(line) - times[bisect.bisect_left(updates, int(found.group(1)))]
+            break
+    if offset is None:
+        return
+
+    def updates_at(t):
+        i = min(max(bisect.bisect_left(times, t), 0), len(times) - 1)
+        return updates[i]
+
+    def rate(start, end):
+        return (updates_at(end) - updates_at(start)) / (end - start)
+
+    print("\nreplay checkpoints: run minute it ended, items, seconds, learner updates/s during it"
+          " and in the minute around it, updates lost")
+    total_lost = 0.0
+    for line in replay_log.read_text().splitlines():
+        found = REPLAY_CHECKPOINT.search(line)
+        if not found:
+            continue
+        end = log_seconds(line) - offset
+        took = float(found.group(2)) if found.group(2) else None
+        start = end - (took if took is not None else assumed_s) - 5
+        if start < 60 or end + 65 > times[-1]:
+            continue  # too close to the run's start or end to compare
+        during = rate(start, end + 5)
+        around = (rate(start - 60, start - 30) + rate(end + 35, end + 65)) / 2
+        lost = (around - during) * (end + 5 - start)
+        total_lost += lost
+        took_text = f"{took:7.1f}" if took is not None else f"{'?':>7}"
+        print(f"{end / 60:6.1f} {int(found.group(1)):7d} {took_text} {during:8.2f} {around:8.2f} {lost:8.0f}")
+    print(f"updates lost to replay checkpoints: {total_lost:.0f} of {updates[-1]}"
+          f" ({100 * total_lost / max(updates[-1], 1):.1f}%)")
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -119,6 +186,7 @@ def main():
         print(f"actor {actor}: " + " ".join(f"{r:3d}" for r in rates))
 
     print_throughput(run)
+    print_replay_checkpoints(run)
 
 
 if __name__ == "__main__":

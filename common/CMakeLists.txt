@@ -9,6 +9,7 @@ add_library(trackgym_core STATIC
   core/src/config_error.cc
   core/src/config_loader.cc
   core/src/durable_file.cc
+  core/src/durable_file_writer.cc
   core/src/executable_dir.cc
   core/src/host_port.cc
   core/src/logging_config.cc

@@ -23,6 +23,7 @@ add_executable(common_tests
   common/config_test.cc
   common/deadline_test.cc
   common/durable_file_test.cc
+  common/durable_file_writer_test.cc
   common/frame_codec_test.cc
   common/message_validation_test.cc
   common/record_file_test.cc)

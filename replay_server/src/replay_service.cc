@@ -2,9 +2,12 @@
 
 #include <trackgym/msg/Common.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 
@@ -53,6 +56,7 @@ void ReplayService::Start() {
   threads_.emplace_back([this] { ServeLoop(); });
   threads_.emplace_back([this] { PriorityLoop(); });
   threads_.emplace_back([this] { StatusLoop(); });
+  if (!config_.checkpoint_dir.empty()) threads_.emplace_back([this] { CheckpointLoop(); });
   if (feeder_) threads_.emplace_back([this] { FeedLoop(); });
 }
 
@@ -166,20 +170,34 @@ void ReplayService::PriorityLoop() {
 
 void ReplayService::StatusLoop() {
   const auto start = std::chrono::steady_clock::now();
-  auto next_checkpoint = FirstCheckpointAfter(start, config_.checkpoint_period_s);
   while (!stop_.WaitFor(std::chrono::duration<double>(config_.status_period_s))) {
-    const auto now = std::chrono::steady_clock::now();
-    PublishStatus(std::chrono::duration<double>(now - start).count());
-    if (now >= next_checkpoint) {
-      if (Status s = CheckpointNow(); !s.ok()) {
-        ++failed_checkpoints_;
-        checkpoint_failing_ = true;
-        spdlog::error("replay checkpoint failed: {}", s.ToString());
-      } else {
-        checkpoint_failing_ = false;
-      }
-      next_checkpoint = After(now, config_.checkpoint_period_s);
+    PublishStatus(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+}
+
+void ReplayService::CheckpointLoop() {
+  // A checkpoint of a full table is seconds of copying, checksumming and
+  // writing gigabytes. On a machine whose cores the actors and the learner
+  // keep busy, it takes what they leave rather than their share: the
+  // learner slowed to 1-5 updates/s for ~15 s at every checkpoint at nice 0.
+  // Linux keeps a nice value per thread; raising it needs no privilege.
+  const auto self = static_cast<id_t>(::gettid());
+  errno = 0;
+  const int nice = ::getpriority(PRIO_PROCESS, self);  // -1 is a valid value: errno tells
+  if (errno != 0 || ::setpriority(PRIO_PROCESS, self, std::min(nice + kCheckpointNiceIncrement, 19)) != 0) {
+    spdlog::warn("replay checkpoints run at the server's priority: {}", std::strerror(errno));
+  }
+  auto next_checkpoint = FirstCheckpointAfter(std::chrono::steady_clock::now(), config_.checkpoint_period_s);
+  while (!stop_.WaitFor(next_checkpoint - std::chrono::steady_clock::now())) {
+    const auto started = std::chrono::steady_clock::now();
+    if (Status s = CheckpointNow(); !s.ok()) {
+      ++failed_checkpoints_;
+      checkpoint_failing_ = true;
+      spdlog::error("replay checkpoint failed: {}", s.ToString());
+    } else {
+      checkpoint_failing_ = false;
     }
+    next_checkpoint = After(started, config_.checkpoint_period_s);
   }
 }
 
@@ -198,7 +216,7 @@ void ReplayService::PublishStatus(double uptime_s) {
   add("unknown_priority_keys", static_cast<double>(t.unknown_priority_keys));
   add("clamped_priorities", static_cast<double>(t.clamped_priorities));
   add("batches_sent", static_cast<double>(batches_sent_.load()));
-  add("checkpoints", static_cast<double>(checkpoints_written_));
+  add("checkpoints", static_cast<double>(checkpoints_written_.load()));
   bool writes_failing = false;
   if (log_) {
     std::lock_guard<std::mutex> lock(log_mu_);
@@ -229,9 +247,10 @@ void ReplayService::PublishStatus(double uptime_s) {
 Status ReplayService::CheckpointNow() {
   if (config_.checkpoint_dir.empty()) return Status::Ok();
   std::lock_guard<std::mutex> lock(checkpoint_mu_);
+  const auto started = std::chrono::steady_clock::now();
   std::error_code ec;
   fs::create_directories(config_.checkpoint_dir, ec);
-  const std::string path = config_.checkpoint_dir + "/checkpoint-" + std::to_string(checkpoints_written_ + 1);
+  const std::string path = config_.checkpoint_dir + "/checkpoint-" + std::to_string(checkpoints_written_.load() + 1);
   // Every record in a segment before `log_from` was inserted before the
   // snapshot below; a record after it may have been too (it then comes
   // back twice on a restore: at most the few inserted in between).
@@ -252,7 +271,8 @@ Status ReplayService::CheckpointNow() {
     const auto kept = CompleteCheckpoints(config_.checkpoint_dir, kTableCheckpointMarker);
     if (const auto oldest = LogFrom(kept.front().second)) RemoveSegmentsBefore(config_.log_dir, *oldest);
   }
-  spdlog::info("replay checkpoint {} ({} items)", path, table_->stats().items);
+  spdlog::info("replay checkpoint {} ({} items, {:.1f} s)", path, table_->stats().items,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return Status::Ok();
 }
 

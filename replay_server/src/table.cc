@@ -7,11 +7,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "trackgym/common/cdr_codec.h"
 #include "trackgym/common/checksum.h"
 #include "trackgym/common/durable_file.h"
+#include "trackgym/common/durable_file_writer.h"
 #include "trackgym/common/frame_codec.h"
 
 namespace trackgym::replay {
@@ -256,44 +256,54 @@ Status Table::Checkpoint(const std::string& dir) const {
     double priority;
     SharedSequence contents;
   };
-  std::string data(kMagic);
+  std::string header(kMagic);
   std::vector<Entry> entries;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    Put(&data, next_key_);
-    Put(&data, max_priority_);
-    Put(&data, limiter_.inserts());
-    Put(&data, limiter_.samples());
-    Put(&data, stats_.sampled_items);
-    Put(&data, static_cast<uint64_t>(items_.size()));
+    Put(&header, next_key_);
+    Put(&header, max_priority_);
+    Put(&header, limiter_.inserts());
+    Put(&header, limiter_.samples());
+    Put(&header, stats_.sampled_items);
+    Put(&header, static_cast<uint64_t>(items_.size()));
     entries.reserve(items_.size());
     for (const auto& [key, item] : items_) entries.push_back(Entry{key, item.priority, item.contents});
   }
   // Insertion order (keys increase), so that a restored table evicts as this one would.
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
-  for (const Entry& entry : entries) {
-    const std::vector<uint8_t> bytes = SerializeMessage(entry.contents.Copy());
-    Put(&data, entry.key);
-    Put(&data, entry.priority);
-    Put(&data, static_cast<uint64_t>(bytes.size()));
-    data.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  }
   const std::string tmp = dir + ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
   if (ec) return Status::Internal("cannot create " + tmp + ": " + ec.message());
+  auto fail = [&](Status s) {
+    fs::remove_all(tmp, ec);
+    return s;
+  };
+  // Streamed item by item: the table is gigabytes, and building the file
+  // in memory first held twice that at once.
+  DurableFileWriter table_file(tmp + "/table.bin");
+  Status written = table_file.Append(header);
+  std::string item;
+  for (size_t i = 0; i < entries.size() && written.ok(); ++i) {
+    const std::vector<uint8_t> bytes = SerializeMessage(entries[i].contents.Copy());
+    // Frames the table evicted meanwhile are freed as we go, not at the end.
+    entries[i].contents = SharedSequence{};
+    item.clear();
+    Put(&item, entries[i].key);
+    Put(&item, entries[i].priority);
+    Put(&item, static_cast<uint64_t>(bytes.size()));
+    item.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    written = table_file.Append(item);
+  }
+  if (written.ok()) written = table_file.Finish();
+  if (!written.ok()) return fail(written);
   char done[64];
-  std::snprintf(done, sizeof(done), "%llu %x\n", static_cast<unsigned long long>(data.size()),
-                Crc32(data.data(), data.size()));
+  std::snprintf(done, sizeof(done), "%llu %x\n", static_cast<unsigned long long>(table_file.size()),
+                table_file.crc32());
   // The DONE marker last: a checkpoint without it is never restored. A
   // failed write (a full disk) leaves nothing behind.
-  for (const auto& [name, bytes] : {std::pair<const char*, std::string_view>{"table.bin", data}, {"DONE", done}}) {
-    if (Status s = WriteFileDurably(tmp + "/" + name, bytes); !s.ok()) {
-      fs::remove_all(tmp, ec);
-      return s;
-    }
-  }
+  if (Status s = WriteFileDurably(tmp + "/DONE", done); !s.ok()) return fail(s);
   return PublishDirectory(tmp, dir);
 }
 
@@ -305,10 +315,15 @@ Status Table::Restore(const std::string& dir) {
   if (!(done >> size >> std::hex >> crc)) {
     return Status::DataLoss("replay checkpoint " + dir + " is incomplete (no DONE marker)");
   }
-  std::ifstream in(root / "table.bin", std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string data = buffer.str();
+  std::error_code ec;
+  const uint64_t on_disk = fs::file_size(root / "table.bin", ec);
+  std::string data;
+  if (!ec && on_disk == size) {
+    // Read in place, not through a stream buffer: one copy of gigabytes, not two.
+    data.resize(size);
+    std::ifstream in(root / "table.bin", std::ios::binary);
+    if (!in.read(data.data(), static_cast<std::streamsize>(size))) data.clear();
+  }
   if (data.size() != size || Crc32(data.data(), data.size()) != crc) {
     return Status::DataLoss("replay checkpoint " + dir + ": table.bin does not match its DONE marker");
   }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "child_process.h"
@@ -19,6 +20,7 @@
 #include "trackgym/replay/experience_log.h"
 #include "trackgym/replay/experience_log_player.h"
 #include "trackgym/replay/replay_config.h"
+#include "trackgym/replay/replay_service.h"
 #include "trackgym/replay/table.h"
 #include "trackgym/replay/table_restore.h"
 
@@ -43,6 +45,27 @@ bool AwaitStatus(TopicReader<msg::ProcessStatus>& reader, Done&& done, std::chro
     if (reader.Take(500ms, last).ok() && last->role() == "replay" && done(*last)) return true;
   }
   return false;
+}
+
+// The nice value of every thread of process `pid` (field 19 of
+// /proc/PID/task/TID/stat, counted after the command name's parenthesis),
+// the main thread's first.
+std::vector<int> ThreadNiceValues(pid_t pid) {
+  const std::string tasks = "/proc/" + std::to_string(pid) + "/task/";
+  auto nice_of = [&](const std::string& tid) {
+    const std::string stat = ReadTextFile(tasks + tid + "/stat");
+    std::istringstream fields(stat.substr(stat.rfind(')') + 1));
+    std::string field = "gone";
+    for (int i = 3; i <= 19; ++i) fields >> field;
+    return field;
+  };
+  std::vector<int> nice{std::stoi(nice_of(std::to_string(pid)))};
+  for (const auto& task : std::filesystem::directory_iterator(tasks)) {
+    const std::string tid = task.path().filename().string();
+    const std::string value = nice_of(tid);
+    if (tid != std::to_string(pid) && value != "gone") nice.push_back(std::stoi(value));
+  }
+  return nice;
 }
 
 // The model our test sequences fit: the server refuses the others.
@@ -187,6 +210,12 @@ TEST_F(ReplayServiceTest, Kill9LosesNothingBeforeTheLastCheckpoint) {
   // A checkpoint written after all 20 arrived.
   ASSERT_TRUE(AwaitStatus(status, [&](const auto& s) { return Counter(s, "checkpoints") > checkpoints_then; },
                           30s, &last));
+  // Periodic checkpoints yield the CPU to everything else; nothing else does.
+  const std::vector<int> nice = ThreadNiceValues(replay.pid());
+  const int process = nice.front();
+  const int checkpoints = std::min(process + replay::ReplayService::kCheckpointNiceIncrement, 19);
+  EXPECT_EQ(std::count(nice.begin(), nice.end(), checkpoints), 1) << "server at nice " << process;
+  EXPECT_EQ(std::count(nice.begin(), nice.end(), process), static_cast<long>(nice.size()) - 1);
   replay.Signal(SIGKILL);
   ASSERT_EQ(replay.Wait(10s), 128 + SIGKILL);
   // The killed process could not remove its shared memory: clean its

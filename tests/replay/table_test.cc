@@ -3,6 +3,7 @@
 #include "trackgym/replay/table.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +15,7 @@
 #include <set>
 
 #include "child_process.h"
+#include "small_disk.h"
 #include "text_file.h"
 #include "trackgym/common/checksum.h"
 #include "sample_messages.h"
@@ -290,6 +292,51 @@ TEST_F(TableCheckpointTest, AnItemLengthBeyondTheFileIsRefusedEvenWhenItWrapsAro
   const Status restored = other.Restore(path);
   EXPECT_EQ(restored.code(), StatusCode::kDataLoss);
   EXPECT_NE(restored.message().find("item truncated"), std::string::npos) << restored.ToString();
+}
+
+// Raw 45×128 frames: ~0.28 MB per sequence, so 40 of them span several of
+// the checkpoint writer's buffers.
+msg::Sequence LargeSeq(uint64_t index) {
+  trackgym::testing::SequenceShape shape;
+  shape.height = 45;
+  shape.width = 128;
+  shape.zstd = false;
+  return MakeSequence(1, index * 10, shape);
+}
+
+TEST_F(TableCheckpointTest, ACheckpointLargerThanItsWriteBufferRestoresEveryItemExactly) {
+  Table table(Loose());
+  constexpr uint64_t kItems = 40;
+  for (uint64_t i = 0; i < kItems; ++i) ASSERT_TRUE(table.Insert(LargeSeq(i), 1s).ok());
+  const std::string path = dir_.path() + "/checkpoint-1";
+  ASSERT_TRUE(table.Checkpoint(path).ok());
+  EXPECT_GT(std::filesystem::file_size(path + "/table.bin"), 8u << 20);
+
+  Table restored(Loose());
+  ASSERT_TRUE(restored.Restore(path).ok());
+  EXPECT_EQ(restored.stats().items, kItems);
+  SampledBatch batch;
+  ASSERT_TRUE(restored.Sample(100, 1s, &batch).ok());
+  std::set<uint64_t> seen;
+  for (size_t i = 0; i < batch.keys.size(); ++i) {
+    seen.insert(batch.keys[i]);
+    ASSERT_EQ(SerializeToBytes(batch.sequences[i]), SerializeToBytes(LargeSeq(batch.keys[i] - 1)))
+        << "item " << batch.keys[i];
+  }
+  EXPECT_GT(seen.size(), kItems / 2);
+}
+
+TEST_F(TableCheckpointTest, ACheckpointOnAFullDiskFailsWithTheReasonAndLeavesNothingBehind) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
+  const std::string disk = dir_.path() + "/disk";
+  const trackgym::testing::SmallDisk small(disk, "2m");
+  ASSERT_TRUE(small.mounted());
+  Table table(Loose());
+  for (uint64_t i = 0; i < 30; ++i) ASSERT_TRUE(table.Insert(LargeSeq(i), 1s).ok());
+  const Status s = table.Checkpoint(disk + "/checkpoint-1");
+  EXPECT_NE(s.message().find("No space left on device"), std::string::npos) << s.ToString();
+  EXPECT_TRUE(std::filesystem::is_empty(disk)) << "no checkpoint and no temporary directory";
+  EXPECT_EQ(table.stats().items, 30u) << "the table itself is untouched";
 }
 
 TEST_F(TableCheckpointTest, IncompleteOrCorruptCheckpointIsNeverLoaded) {

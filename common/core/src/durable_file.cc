@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "trackgym/common/durable_file_writer.h"
+
 namespace trackgym {
 namespace {
 
@@ -31,24 +33,9 @@ void SyncPath(const std::string& path) {
 }
 
 Status WriteFileDurably(const std::string& path, std::string_view bytes) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return Failed("create", path, errno);
-  int error = 0;
-  for (size_t done = 0; done < bytes.size() && error == 0;) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n > 0) {
-      done += static_cast<size_t>(n);
-    } else if (n < 0 && errno != EINTR) {
-      error = errno;
-    }
-  }
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) {
-    ::unlink(path.c_str());
-    return Failed("write", path, error);
-  }
-  return Status::Ok();
+  DurableFileWriter file(path);
+  if (Status s = file.Append(bytes); !s.ok()) return s;
+  return file.Finish();
 }
 
 Status ReplaceFileAtomically(const std::string& path, std::string_view bytes) {

@@ -8,7 +8,9 @@
 //    ahead while credits last (prefetch);
 //  - priority updates are applied (keys evicted meanwhile are counted);
 //  - a status heartbeat (size, inserts/s, samples/s, rejections) is
-//    published every status period; checkpoints are written periodically;
+//    published every status period; checkpoints are written periodically,
+//    by a thread of their own, kCheckpointNiceIncrement nicer, so that neither the
+//    heartbeat nor other processes wait for one;
 //  - with log_dir set, every inserted sequence is appended to the experience
 //    log, after its insertion; each checkpoint starts a new log segment and
 //    records its number in the checkpoint (kLogFromFile, table_restore.h), so that a restore
@@ -42,6 +44,10 @@ namespace trackgym::replay {
 
 class ReplayService {
  public:
+  // How much nicer than the server the periodic checkpoints' thread runs
+  // (the final checkpoint, on shutdown, is written at the caller's).
+  static constexpr int kCheckpointNiceIncrement = 10;
+
   // Sequences that do not fit `model` (the run's; default: any) are counted and dropped.
   ReplayService(std::shared_ptr<DdsParticipant> participant, Table* table, const ReplayConfig& config,
                 const ModelContract& model = {});
@@ -58,6 +64,7 @@ class ReplayService {
   void ServeLoop();
   void PriorityLoop();
   void StatusLoop();
+  void CheckpointLoop();
   void FeedLoop();
   void PublishStatus(double uptime_s);
 
@@ -78,7 +85,7 @@ class ReplayService {
   StopToken stop_;
   std::vector<std::thread> threads_;
   std::mutex checkpoint_mu_;
-  uint64_t checkpoints_written_ = 0;
+  std::atomic<uint64_t> checkpoints_written_{0};  // written under checkpoint_mu_, read by the heartbeat
   std::atomic<uint64_t> failed_checkpoints_{0};  // periodic ones that could not be written
   std::atomic<bool> checkpoint_failing_{false};  // the newest periodic one failed
   std::atomic<uint64_t> batches_sent_{0};
