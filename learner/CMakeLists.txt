@@ -3,7 +3,7 @@
 # is policy/.
 
 # The configs alone, without LibTorch, for any component that reads them.
-add_library(trackgym_learner_config STATIC src/learner_config.cc src/training_config.cc)
+add_library(trackgym_learner_config STATIC src/learner_config.cc src/training_config.cc src/training_state.cc)
 target_include_directories(trackgym_learner_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                           $<INSTALL_INTERFACE:include>)
 target_link_libraries(trackgym_learner_config PUBLIC trackgym_policy_config)

@@ -1,5 +1,7 @@
 #include "trackgym/launcher/duration.h"
 
+#include <cmath>
+#include <cstdio>
 #include <regex>
 
 #include "trackgym/common/config_error.h"
@@ -18,6 +20,13 @@ double ParseDuration(const std::string& text, const std::string& flag) {
   if (m[3].matched) s += std::stod(m[3]);
   if (s <= 0) throw ConfigError(flag, text, "must be positive");
   return s;
+}
+
+std::string FormatHms(double seconds) {
+  const long s = std::lround(seconds);
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  return buf;
 }
 
 }  // namespace trackgym::launcher

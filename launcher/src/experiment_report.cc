@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "trackgym/common/durable_file.h"
+#include "trackgym/launcher/duration.h"
 #include "trackgym/launcher/learning_curves.h"
+#include "trackgym/learner/training_state.h"
 
 namespace trackgym::launcher {
 namespace {
@@ -91,7 +93,44 @@ std::string SeedsLabel(const std::set<uint64_t>& seeds) {
                            : "mean of " + std::to_string(seeds.size()) + " seeds";
 }
 
+// The "## Runs" section of table.md: every run with mark evaluations, in
+// the grid's order, its updates (at its last mark), training time and the
+// total.
+std::string RunsSection(const ExperimentSpec& spec, const std::string& dir) {
+  std::ostringstream md;
+  double total = 0;
+  int runs = 0, unknown = 0;
+  for (const ExperimentMethod& method : spec.methods) {
+    for (uint64_t seed : spec.seeds) {
+      for (const ExperimentStage& stage : spec.stages) {
+        const std::string run_dir = ExperimentRunDir(dir, method.name, seed, stage.name);
+        std::vector<MarkEvaluation> marks;
+        if (!ReadMarkEvaluations(run_dir + "/marks.csv", &marks).ok() || marks.empty()) continue;
+        if (runs++ == 0) {
+          md << "\n## Runs\n\nTraining time: wall clock of the learner, summed over resumes.\n\n"
+             << "| Method | Seed | Stage | Episodes | Updates | Training time |\n| --- | --- | --- | --- | --- | --- |\n";
+        }
+        const double seconds = RunTrainSeconds(run_dir);
+        total += seconds;
+        unknown += seconds > 0 ? 0 : 1;
+        md << "| " << method.name << " | " << seed << " | " << stage.name << " | " << marks.back().episodes << " | "
+           << marks.back().update << " | " << (seconds > 0 ? FormatHms(seconds) : "–") << " |\n";
+      }
+    }
+  }
+  if (runs == 0) return "";
+  md << "\nTotal: " << FormatHms(total) << " over " << runs << (runs == 1 ? " run" : " runs");
+  if (unknown > 0) md << " (" << unknown << " without a recorded time, not counted)";
+  md << ".\n";
+  return md.str();
+}
+
 }  // namespace
+
+double RunTrainSeconds(const std::string& run_dir) {
+  learner::TrainingState state;
+  return learner::ReadTrainingState(run_dir, &state).ok() ? state.train_seconds : 0;
+}
 
 std::string ExperimentRunDir(const std::string& dir, const std::string& method, uint64_t seed,
                              const std::string& stage) {
@@ -179,6 +218,7 @@ Status WriteExperimentTable(const ExperimentSpec& spec, const std::string& dir) 
       }
     }
   }
+  md << RunsSection(spec, dir);
   if (Status s = ReplaceFileAtomically(dir + "/table.md", md.str()); !s.ok()) return s;
   return ReplaceFileAtomically(dir + "/table.csv", csv.str());
 }

@@ -9,13 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <thread>
 
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/run_directory_lock.h"
+#include "trackgym/launcher/duration.h"
 #include "trackgym/launcher/experiment_report.h"
 #include "trackgym/learner/load_policy.h"
 
@@ -23,7 +23,6 @@ namespace trackgym::launcher {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 constexpr char kDoneMarker[] = "DONE";
@@ -34,24 +33,6 @@ std::string MarkCheckpoint(const std::string& run_dir, int64_t episodes) {
 }
 
 bool Complete(const std::string& checkpoint) { return fs::is_regular_file(checkpoint + "/MANIFEST"); }
-
-// The wall-clock seconds a done run took to train (0 if unknown).
-double TrainedSeconds(const std::string& run_dir) {
-  std::ifstream in(run_dir + "/" + kDoneMarker);
-  std::string word;
-  double seconds = 0;
-  while (in >> word) {
-    if (word == "train_seconds") in >> seconds;
-  }
-  return seconds;
-}
-
-std::string FormatHms(double seconds) {
-  const long s = std::lround(seconds);
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
-  return buf;
-}
 
 }  // namespace
 
@@ -86,7 +67,7 @@ std::vector<ExperimentRunner::GridRun> ExperimentRunner::Grid() const {
 double ExperimentRunner::RemainingSeconds(const std::vector<GridRun>& grid, size_t next) const {
   double seconds = 0, episodes = 0;
   for (const GridRun& run : grid) {
-    const double s = TrainedSeconds(run.dir);
+    const double s = fs::exists(run.dir + "/" + kDoneMarker) ? RunTrainSeconds(run.dir) : 0;
     if (s > 0) {
       seconds += s;
       episodes += static_cast<double>(run.stage->max_episodes);
@@ -124,7 +105,6 @@ int ExperimentRunner::Run() {
 }
 
 int ExperimentRunner::Train(const GridRun& run) {
-  const auto start = Clock::now();
   const bool resume = fs::exists(run.dir + "/config.yaml");
   std::vector<std::string> args{trackgym_, "train"};
   if (resume) {
@@ -199,9 +179,6 @@ int ExperimentRunner::Train(const GridRun& run) {
                  dir_.c_str());
     return kFailed;
   }
-  // Kept for the experiment's estimate of the time left.
-  (void)ReplaceFileAtomically(run.dir + "/train_seconds",
-                              std::to_string(std::chrono::duration<double>(Clock::now() - start).count()) + "\n");
   return kDone;
 }
 
@@ -248,11 +225,8 @@ int ExperimentRunner::Evaluate(const GridRun& run) {
     std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
     return kFailed;
   }
-  std::ifstream seconds(run.dir + "/train_seconds");
-  double train_seconds = 0;
-  seconds >> train_seconds;
   if (Status s = ReplaceFileAtomically(run.dir + "/" + kDoneMarker,
-                                      "train_seconds " + std::to_string(train_seconds) + "\n");
+                                      "train_seconds " + std::to_string(RunTrainSeconds(run.dir)) + "\n");
       !s.ok()) {
     std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
     return kFailed;

@@ -8,12 +8,11 @@
 #include <stdexcept>
 
 #include "trackgym/common/checkpoint_directory.h"
-#include "trackgym/common/config_loader.h"
 #include "trackgym/common/deadline.h"
-#include "trackgym/common/durable_file.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/learner/batch_builder.h"
 #include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/learner/training_state.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/policy/precision.h"
 #include "trackgym/policy/weights_message.h"
@@ -40,17 +39,6 @@ void ReportPrecision(const std::string& precision) {
   spdlog::info("learner: network passes in {} (learner.precision {})", policy::ResolvePrecision(precision, native),
                precision);
 }
-
-// What a resumed run needs besides the learner checkpoint.
-struct TrainingState {
-  int curriculum_level = 0;
-  int64_t episodes = 0;  // ended episodes of all actors, the count episode marks follow
-  template <typename A> void Serialize(A* a) {
-    a->Visit("curriculum_level", &curriculum_level);
-    a->Visit("episodes", &episodes);
-  }
-  void Validate() const {}
-};
 
 }  // namespace
 
@@ -145,12 +133,14 @@ bool LearnerService::Resume() {
       checkpoint_dir_, kCheckpointMarker, [&](const std::string& path) { return learner_->LoadCheckpoint(path); },
       &refused);
   if (latest.empty()) throw std::runtime_error("--resume: no checkpoint in " + checkpoint_dir_ + " loads: " + refused.ToString());
-  const std::string state_file = run_dir_ + "/training_state.yaml";
-  if (fs::exists(state_file)) {
-    const auto state = LoadConfig<TrainingState>(state_file, {});
+  TrainingState state;
+  if (Status s = ReadTrainingState(run_dir_, &state); s.ok()) {
     curriculum_ = CurriculumTracker(config_.training.curriculum, state.curriculum_level,
                                     config_.curriculum_max_level, static_cast<uint64_t>(state.episodes));
     episodes_ = state.episodes;
+    earlier_train_seconds_ = state.train_seconds;
+  } else if (s.code() != StatusCode::kNotFound) {
+    throw std::runtime_error("--resume: " + s.ToString());
   }
   spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_->updates(),
                episodes_, curriculum_.level());
@@ -310,7 +300,8 @@ void LearnerService::SaveTrainingState() {
   TrainingState state;
   state.curriculum_level = curriculum_.level();
   state.episodes = episodes_;
-  if (Status s = ReplaceFileAtomically(run_dir_ + "/training_state.yaml", ConfigToYaml(state)); !s.ok()) {
+  state.train_seconds = earlier_train_seconds_ + Seconds(Clock::now() - start_);
+  if (Status s = WriteTrainingState(run_dir_, state); !s.ok()) {
     spdlog::error("training state: {}", s.ToString());
   }
 }
@@ -336,6 +327,7 @@ int LearnerService::Finish() {
     PublishWeights();
     Checkpoint();
   }
+  SaveTrainingState();  // also for a run that ended before its first update: its episodes and time
   FlushRecords();
   spdlog::info("learner: {} updates", learner_->updates());
   return 0;

@@ -22,6 +22,7 @@
 #include "trackgym/common/poll_until.h"
 #include "trackgym/run/run_config.h"
 #include "trackgym/sim/drone_env.h"
+#include "trackgym/launcher/experiment_report.h"
 #include "trackgym/launcher/experiment_spec.h"
 #include "trackgym/launcher/shm_janitor.h"
 
@@ -124,6 +125,18 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
     size_t count = 0;
     for (size_t at = table.find(row); at != std::string::npos; at = table.find(row, at + 1)) ++count;
     EXPECT_EQ(count, 2u) << row << "\n" << table;
+  }
+  // Every run's training time and the total.
+  for (const char* row : {"| DD | 3 | basic | 24 | ", "| DD | 3 | complex | 24 | ", "| CNN | 3 | basic | 24 | ",
+                          "| CNN | 3 | complex | 24 | "}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+  EXPECT_NE(table.find("\nTotal: "), std::string::npos) << table;
+  EXPECT_EQ(table.find("without a recorded time"), std::string::npos) << table;
+  for (const char* method : {"DD", "CNN"}) {
+    for (const char* stage : {"basic", "complex"}) {
+      EXPECT_GT(launcher::RunTrainSeconds(Run(method, stage)), 0) << method << stage;
+    }
   }
   const std::string csv = ReadTextFile(out_ + "/table.csv");
   EXPECT_NE(csv.find("complex,24,CNN,1,"), std::string::npos) << csv;

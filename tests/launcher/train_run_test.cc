@@ -40,6 +40,13 @@ TEST(DurationTest, ReadsSecondsMinutesHoursAndTheirSums) {
   EXPECT_DOUBLE_EQ(ParseDuration("2h0m5s"), 7205);
 }
 
+TEST(DurationTest, FormatsSecondsAsHoursMinutesSecondsRounded) {
+  EXPECT_EQ(FormatHms(0), "0:00:00");
+  EXPECT_EQ(FormatHms(59.6), "0:01:00");
+  EXPECT_EQ(FormatHms(3725.2), "1:02:05");
+  EXPECT_EQ(FormatHms(30 * 3600 + 59), "30:00:59");
+}
+
 TEST(DurationTest, RefusesWhatIsNotADurationNamingTheFlag) {
   for (const char* bad : {"", "5x", "m", "1m1h", "-3s", "0s", "0"}) {
     try {

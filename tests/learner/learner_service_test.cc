@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -19,6 +20,7 @@
 #include "sample_messages.h"
 #include "text_file.h"
 #include "trackgym/learner/r2d2_learner.h"
+#include "trackgym/learner/training_state.h"
 #include "trackgym/policy/network_weights.h"
 #include "trackgym/policy/weights_message.h"
 #include "trackgym/run/run_config.h"
@@ -325,6 +327,48 @@ TEST_F(LearnerServiceTest, AResumedServiceContinuesFromItsCheckpointEpisodesAndC
   EXPECT_EQ(link.weights().front().version(), 3u) << "the resumed network's version, before any update here";
   ASSERT_FALSE(link.curricula().empty());
   EXPECT_EQ(link.curricula().front().level(), 1u) << "the level reached before the restart";
+}
+
+TEST_F(LearnerServiceTest, TheTrainingTimeIsSummedOverResumes) {
+  run::RunConfig config = SampleModelConfig();
+  TrainingState first;
+  {
+    InProcessLink link;
+    LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
+    link.Feed(BatchForTheLearner(0));
+    RunFor(service, 400ms);
+    ASSERT_EQ(service.learner().updates(), 1);
+    ASSERT_TRUE(ReadTrainingState(dir_.path(), &first).ok());
+  }
+  EXPECT_GE(first.train_seconds, 0.4);
+  EXPECT_LT(first.train_seconds, 60) << "seconds of this run, not of a clock's epoch";
+  InProcessLink link;
+  LearnerService resumed(run::LearnerSections(config), dir_.path(), true, &link);
+  link.Feed(BatchForTheLearner(1));
+  RunFor(resumed, 400ms);
+  TrainingState second;
+  ASSERT_TRUE(ReadTrainingState(dir_.path(), &second).ok());
+  EXPECT_GE(second.train_seconds, first.train_seconds + 0.4);
+  EXPECT_LT(second.train_seconds, first.train_seconds + 60);
+}
+
+TEST_F(LearnerServiceTest, AResumeRefusesATrainingStateThatDoesNotParse) {
+  run::RunConfig config = SampleModelConfig();
+  config.training.max_updates = 1;
+  {
+    InProcessLink link;
+    LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
+    link.Feed(BatchForTheLearner(0));
+    RunToTheEnd(service);
+  }
+  std::ofstream(TrainingStatePath(dir_.path())) << "episodes: many\n";
+  InProcessLink link;
+  try {
+    LearnerService resumed(run::LearnerSections(config), dir_.path(), true, &link);
+    ADD_FAILURE() << "resumed from an unreadable training state";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("training_state.yaml"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -9,4 +9,7 @@ namespace trackgym::launcher {
 // naming `flag` for anything else, and for zero.
 double ParseDuration(const std::string& text, const std::string& flag = "--duration");
 
+// Seconds as h:mm:ss, rounded to the second ("1:02:05").
+std::string FormatHms(double seconds);
+
 }  // namespace trackgym::launcher

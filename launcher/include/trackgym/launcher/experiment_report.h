@@ -33,8 +33,14 @@ Status ReadMarkEvaluations(const std::string& path, std::vector<MarkEvaluation>*
 std::string ExperimentRunDir(const std::string& dir, const std::string& method, uint64_t seed,
                              const std::string& stage);
 
+// The seconds a run has trained, summed over resumes (its learner's
+// TrainingState); 0 if unknown (no training state, or one written before
+// TrackGym recorded the time).
+double RunTrainSeconds(const std::string& run_dir);
+
 // table.md and table.csv in `dir` from the runs done so far (missing runs
-// are left out; a row says over how many seeds it is).
+// are left out; a row says over how many seeds it is). table.md ends with
+// the runs evaluated so far, their updates and training time, and the total.
 Status WriteExperimentTable(const ExperimentSpec& spec, const std::string& dir);
 
 // figure6.png and figure7.png in `dir` from the runs' episodes.csv (what

@@ -17,8 +17,9 @@
 //  - every training.status_period_s a status heartbeat and a metrics.jsonl
 //    line; checkpoints (checkpoints/checkpoint-<updates>, the newest
 //    keep_checkpoints kept) every checkpoint_period_s and at the end, with
-//    training_state.yaml (curriculum level, episodes) beside them; a full
-//    disk holds records back in memory and counts failed checkpoints.
+//    training_state.yaml (TrainingState: curriculum level, episodes,
+//    training time summed over resumes) beside them; a full disk holds
+//    records back in memory and counts failed checkpoints.
 // Construction resumes from the newest checkpoint that loads (with
 // `resume`), else starts from training.init_from's weights (checkpoint-0);
 // it throws std::runtime_error when neither is possible. Run() blocks until
@@ -105,7 +106,8 @@ class LearnerService {
   bool records_held_back_ = false;
   uint64_t failed_checkpoints_ = 0;
   bool checkpoint_failing_ = false;  // the newest checkpoint could not be written
-  Clock::time_point start_;
+  Clock::time_point start_ = Clock::now();  // of Run(); of construction for checkpoint-0
+  double earlier_train_seconds_ = 0;        // of the learner processes before a resume
   PeriodStats period_;
   std::deque<bool> recent_success_;
   uint64_t request_id_ = 0;
