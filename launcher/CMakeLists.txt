@@ -17,6 +17,7 @@ add_library(trackgym_launcher STATIC
   src/crash_loop_detector.cc
   src/duration.cc
   src/eval_command.cc
+  src/experiment_eta.cc
   src/experiment_report.cc
   src/experiment_runner.cc
   src/experiment_spec.cc

@@ -16,6 +16,7 @@
 #include "trackgym/common/durable_file.h"
 #include "trackgym/common/run_directory_lock.h"
 #include "trackgym/launcher/duration.h"
+#include "trackgym/launcher/experiment_eta.h"
 #include "trackgym/launcher/experiment_report.h"
 #include "trackgym/learner/load_policy.h"
 
@@ -64,21 +65,13 @@ std::vector<ExperimentRunner::GridRun> ExperimentRunner::Grid() const {
   return grid;
 }
 
-double ExperimentRunner::RemainingSeconds(const std::vector<GridRun>& grid, size_t next) const {
-  double seconds = 0, episodes = 0;
+double ExperimentRunner::RemainingSeconds(const std::vector<GridRun>& grid) const {
+  std::vector<PlannedRun> planned;
   for (const GridRun& run : grid) {
-    const double s = fs::exists(run.dir + "/" + kDoneMarker) ? RunTrainSeconds(run.dir) : 0;
-    if (s > 0) {
-      seconds += s;
-      episodes += static_cast<double>(run.stage->max_episodes);
-    }
+    const bool done = fs::exists(run.dir + "/" + kDoneMarker);
+    planned.push_back({run.stage->name, run.stage->max_episodes, done, done ? RunTrainSeconds(run.dir) : 0});
   }
-  if (episodes == 0) return 0;
-  double remaining = 0;
-  for (size_t i = next; i < grid.size(); ++i) {
-    if (!fs::exists(grid[i].dir + "/" + kDoneMarker)) remaining += static_cast<double>(grid[i].stage->max_episodes);
-  }
-  return remaining * seconds / episodes;
+  return RemainingExperimentSeconds(planned);
 }
 
 int ExperimentRunner::Run() {
@@ -89,7 +82,7 @@ int ExperimentRunner::Run() {
       DiscardReplayData(run);
       continue;
     }
-    const double eta = RemainingSeconds(grid, i);
+    const double eta = RemainingSeconds(grid);
     std::printf("\n[experiment] run %zu of %zu: %s, seed %llu, stage %s%s\n", i + 1, grid.size(),
                 run.method->name.c_str(), static_cast<unsigned long long>(run.seed), run.stage->name.c_str(),
                 eta > 0 ? (" (the rest of the experiment: ~" + FormatHms(eta) + ")").c_str() : "");

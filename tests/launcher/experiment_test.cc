@@ -22,6 +22,7 @@
 #include "trackgym/common/poll_until.h"
 #include "trackgym/run/run_config.h"
 #include "trackgym/sim/drone_env.h"
+#include "trackgym/launcher/experiment_eta.h"
 #include "trackgym/launcher/experiment_report.h"
 #include "trackgym/launcher/experiment_spec.h"
 #include "trackgym/launcher/shm_janitor.h"
@@ -209,6 +210,23 @@ TEST_F(ExperimentTest, AMethodsOwnSettingWinsOverItsStages) {
   EXPECT_EQ(config(0, 1).env.reward.step_cost, 0.5) << "the stage's set applies";
   EXPECT_EQ(config(1, 1).env.reward.step_cost, 0.0) << "the method's set wins";
   EXPECT_EQ(config(1, 1).learner.gamma, 0.9) << "and the rest of the stage's set stays";
+}
+
+// The ETA paces each stage by its own done runs: the shipped grid's complex episodes take longer than its basic
+// ones, and pacing a basic stage by a complex run's seconds per episode overstated the rest ~3-fold.
+TEST(ExperimentEtaTest, PacesEachStageByItsOwnDoneRunsAndTheRestByAllOfThem) {
+  using launcher::PlannedRun;
+  EXPECT_EQ(launcher::RemainingExperimentSeconds({{"basic", 100, false, 0}}), 0) << "nothing to pace by";
+  EXPECT_EQ(launcher::RemainingExperimentSeconds({{"basic", 100, true, 0}, {"basic", 100, false, 0}}), 0)
+      << "a done run without a recorded time paces nothing";
+  const std::vector<PlannedRun> grid{
+      {"basic", 100, true, 200},    // 2 s per basic episode
+      {"complex", 50, true, 400},   // 8 s per complex episode
+      {"basic", 100, false, 0},     // 200 s
+      {"basic", 100, false, 0},     // 200 s
+      {"wide", 60, false, 0},       // no wide run done: by all, 600 s / 150 episodes → 240 s
+  };
+  EXPECT_NEAR(launcher::RemainingExperimentSeconds(grid), 200 + 200 + 240, 1e-9) << "one pace for all: 1,040 s";
 }
 
 // The shipped Table I spec loads with every run config of its grid, and its

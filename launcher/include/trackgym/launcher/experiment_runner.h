@@ -60,8 +60,8 @@ class ExperimentRunner {
   // Deletes a done run's replay data unless the spec keeps it.
   void DiscardReplayData(const GridRun& run) const;
   void Report() const;
-  // Expected seconds of the runs from `next` on, from the done runs' pace.
-  double RemainingSeconds(const std::vector<GridRun>& grid, size_t next) const;
+  // Expected seconds of the runs not done yet (RemainingExperimentSeconds).
+  double RemainingSeconds(const std::vector<GridRun>& grid) const;
 
   ExperimentSpec spec_;
   std::string dir_;
