@@ -1,5 +1,6 @@
 #include "trackgym/launcher/experiment_runner.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -9,8 +10,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "trackgym/common/config_loader.h"
 #include "trackgym/common/durable_file.h"
@@ -34,6 +37,23 @@ std::string MarkCheckpoint(const std::string& run_dir, int64_t episodes) {
 }
 
 bool Complete(const std::string& checkpoint) { return fs::is_regular_file(checkpoint + "/MANIFEST"); }
+
+// Side by side, how often the runner prints each training's latest progress line.
+constexpr auto kProgressPeriod = 60s;
+
+// The last non-empty line of the file at `path` ("" when there is none).
+std::string LastLine(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return "";
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);
+  std::string text(static_cast<size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(text.data(), tail);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const size_t start = text.find_last_of("\r\n");
+  return start == std::string::npos ? text : text.substr(start + 1);
+}
 
 }  // namespace
 
@@ -74,37 +94,97 @@ double ExperimentRunner::RemainingSeconds(const std::vector<GridRun>& grid) cons
   return RemainingExperimentSeconds(planned);
 }
 
+std::vector<std::vector<size_t>> ExperimentRunner::Chains(const std::vector<GridRun>& grid) {
+  std::vector<std::vector<size_t>> chains;
+  for (size_t i = 0; i < grid.size(); ++i) {
+    if (chains.empty() || grid[chains.back().front()].method != grid[i].method ||
+        grid[chains.back().front()].seed != grid[i].seed) {
+      chains.emplace_back();
+    }
+    chains.back().push_back(i);
+  }
+  return chains;
+}
+
 int ExperimentRunner::Run() {
   const std::vector<GridRun> grid = Grid();
-  for (size_t i = 0; i < grid.size(); ++i) {
-    const GridRun& run = grid[i];
-    if (fs::exists(run.dir + "/" + kDoneMarker)) {
-      DiscardReplayData(run);
-      continue;
+  for (const GridRun& run : grid) {
+    if (fs::exists(run.dir + "/" + kDoneMarker)) DiscardReplayData(run);
+  }
+  const std::vector<std::vector<size_t>> chains = Chains(grid);
+  std::vector<Training> trainings;
+  size_t next_chain = 0;
+  int result = kDone;
+  // Starts the first run of `training`'s chain from `training.position` on
+  // that is not done; false when none is left or it did not start.
+  const auto start_next = [&](Training& training) {
+    const std::vector<size_t>& chain = chains[training.chain];
+    while (training.position < chain.size() &&
+           fs::exists(grid[chain[training.position]].dir + "/" + kDoneMarker)) {
+      ++training.position;
     }
-    const double eta = RemainingSeconds(grid);
-    std::printf("\n[experiment] run %zu of %zu: %s, seed %llu, stage %s%s\n", i + 1, grid.size(),
+    if (training.position == chain.size()) return false;
+    training.run = chain[training.position];
+    const GridRun& run = grid[training.run];
+    const double eta = RemainingSeconds(grid) / spec_.parallel;
+    std::printf("\n[experiment] run %zu of %zu: %s, seed %llu, stage %s%s%s\n", training.run + 1, grid.size(),
                 run.method->name.c_str(), static_cast<unsigned long long>(run.seed), run.stage->name.c_str(),
+                spec_.parallel > 1 ? (" (its output: " + TrainingLog(run) + ")").c_str() : "",
                 eta > 0 ? (" (the rest of the experiment: ~" + FormatHms(eta) + ")").c_str() : "");
     std::fflush(stdout);
-    if (const int code = Train(run); code != kDone) return code;
-    if (const int code = Evaluate(run); code != kDone) return code;
+    training.pid = StartTraining(run);
+    if (training.pid < 0) result = kFailed;
+    return training.pid >= 0;
+  };
+
+  while (true) {
+    while (result == kDone && !stop_ && trainings.size() < static_cast<size_t>(spec_.parallel) &&
+           next_chain < chains.size()) {
+      Training training{next_chain++, 0, 0, -1, false};
+      if (start_next(training)) trainings.push_back(training);
+    }
+    if (trainings.empty()) break;
+    const auto [ended, code] = WaitForAny(trainings, result != kDone, grid);
+    Training training = trainings[ended];
+    trainings.erase(trainings.begin() + static_cast<std::ptrdiff_t>(ended));
+    const GridRun& run = grid[training.run];
+    if (stop_) {
+      result = kStopped;
+      continue;
+    }
+    if (result != kDone) continue;  // another run failed: the rest only stop
+    if (int r = TrainingResult(run, code); r != kDone) {
+      result = r;
+      continue;
+    }
+    if (int r = Evaluate(run); r != kDone) {
+      result = r;
+      continue;
+    }
     DiscardReplayData(run);
     Report();
+    ++training.position;
+    if (start_next(training)) trainings.push_back(training);
   }
+  if (result != kDone) return result;
+  if (stop_) return kStopped;
   Report();
   std::printf("[experiment] done: %zu runs; %s/table.md\n", grid.size(), dir_.c_str());
   return kDone;
 }
 
-int ExperimentRunner::Train(const GridRun& run) {
+std::string ExperimentRunner::TrainingLog(const GridRun& run) const {
+  return fs::path(run.dir).parent_path().string() + "/" + run.stage->name + ".log";
+}
+
+int ExperimentRunner::StartTraining(const GridRun& run) {
   const bool resume = fs::exists(run.dir + "/config.yaml");
   std::vector<std::string> args{trackgym_, "train"};
   if (resume) {
     // A killed runner's training may still be saving its final checkpoints.
     if (Status s = RunDirectoryLock::WaitUntilFree(run.dir, 10min); !s.ok()) {
       std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
-      return kFailed;
+      return -1;
     }
     args.insert(args.end(), {"--resume", run.dir});
   } else {
@@ -119,7 +199,7 @@ int ExperimentRunner::Train(const GridRun& run) {
       if (!Complete(init_from)) {
         std::fprintf(stderr, "[experiment] %s: no complete checkpoint %s to start from\n", run.dir.c_str(),
                      init_from.c_str());
-        return kFailed;
+        return -1;
       }
     }
     const run::RunConfig config = ExperimentRunConfig(spec_, *run.method, *run.stage, run.seed, init_from);
@@ -127,13 +207,23 @@ int ExperimentRunner::Train(const GridRun& run) {
     fs::create_directories(fs::path(run.dir).parent_path());
     if (Status s = ReplaceFileAtomically(config_path, ConfigToYaml(config)); !s.ok()) {
       std::fprintf(stderr, "[experiment] %s\n", s.ToString().c_str());
-      return kFailed;
+      return -1;
     }
     args.insert(args.end(), {"--config", config_path, "--run-dir", run.dir});
   }
   args.insert(args.end(), {"--duration", run.stage->duration});
   if (spec_.actors > 0) args.insert(args.end(), {"--actors", std::to_string(spec_.actors)});
 
+  // Side by side, each training writes to its own log instead of the terminal.
+  int log_fd = -1;
+  if (spec_.parallel > 1) {
+    const std::string log = TrainingLog(run);
+    log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (log_fd < 0) {
+      std::fprintf(stderr, "[experiment] cannot open %s: %s\n", log.c_str(), std::strerror(errno));
+      return -1;
+    }
+  }
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -141,7 +231,8 @@ int ExperimentRunner::Train(const GridRun& run) {
   const pid_t pid = ::fork();
   if (pid < 0) {
     std::fprintf(stderr, "[experiment] fork: %s\n", std::strerror(errno));
-    return kFailed;
+    if (log_fd >= 0) ::close(log_fd);
+    return -1;
   }
   if (pid == 0) {
     // Its own process group: a terminal's Ctrl-C reaches only this runner,
@@ -149,6 +240,7 @@ int ExperimentRunner::Train(const GridRun& run) {
     ::setpgid(0, 0);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
+    if (log_fd >= 0 && (::dup2(log_fd, STDOUT_FILENO) < 0 || ::dup2(log_fd, STDERR_FILENO) < 0)) ::_exit(127);
     sigset_t all;
     sigfillset(&all);
     ::sigprocmask(SIG_UNBLOCK, &all, nullptr);
@@ -157,11 +249,15 @@ int ExperimentRunner::Train(const GridRun& run) {
     ::_exit(127);
   }
   ::setpgid(pid, pid);
-  const int code = WaitFor(pid);
-  if (stop_) return kStopped;
-  if (code != 0) {
-    std::fprintf(stderr, "[experiment] trackgym train for %s exited with code %d (its logs: %s/logs)\n",
-                 run.dir.c_str(), code, run.dir.c_str());
+  if (log_fd >= 0) ::close(log_fd);
+  return pid;
+}
+
+int ExperimentRunner::TrainingResult(const GridRun& run, int exit_code) const {
+  if (exit_code != 0) {
+    std::fprintf(stderr, "[experiment] trackgym train for %s exited with code %d (its logs: %s/logs%s)\n",
+                 run.dir.c_str(), exit_code, run.dir.c_str(),
+                 spec_.parallel > 1 ? (", " + TrainingLog(run)).c_str() : "");
     return kFailed;
   }
   if (!Complete(MarkCheckpoint(run.dir, run.stage->max_episodes))) {
@@ -175,16 +271,31 @@ int ExperimentRunner::Train(const GridRun& run) {
   return kDone;
 }
 
-int ExperimentRunner::WaitFor(int pid) {
-  bool signalled = false;
+std::pair<size_t, int> ExperimentRunner::WaitForAny(std::vector<Training>& trainings, bool stop_all,
+                                                     const std::vector<GridRun>& grid) {
+  auto next_progress = std::chrono::steady_clock::now() + kProgressPeriod;
   while (true) {
-    int status = 0;
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (r < 0 && errno != EINTR) return 1;
-    if (stop_ && !signalled) {
-      ::kill(-pid, SIGTERM);
-      signalled = true;
+    for (size_t i = 0; i < trainings.size(); ++i) {
+      int status = 0;
+      const pid_t r = ::waitpid(trainings[i].pid, &status, WNOHANG);
+      if (r == trainings[i].pid) return {i, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)};
+      if (r < 0 && errno != EINTR) return {i, 1};
+    }
+    if (stop_ || stop_all) {
+      for (Training& t : trainings) {
+        if (!t.signalled) ::kill(-t.pid, SIGTERM);
+        t.signalled = true;
+      }
+    }
+    if (spec_.parallel > 1 && std::chrono::steady_clock::now() >= next_progress) {
+      for (const Training& t : trainings) {
+        const GridRun& run = grid[t.run];
+        std::printf("[experiment] %s, seed %llu, %s: %s\n", run.method->name.c_str(),
+                    static_cast<unsigned long long>(run.seed), run.stage->name.c_str(),
+                    LastLine(TrainingLog(run)).c_str());
+      }
+      std::fflush(stdout);
+      next_progress += kProgressPeriod;
     }
     std::this_thread::sleep_for(200ms);
   }

@@ -65,6 +65,7 @@ void ExperimentSpec::Validate() const {
   ConfigCheck(std::set<uint64_t>(seeds.begin(), seeds.end()).size() == seeds.size(), "seeds", "",
               "seeds must differ");
   ConfigCheck(actors >= 0 && actors <= 256, "actors", std::to_string(actors), "must be in [0, 256]");
+  ConfigCheck(parallel >= 1 && parallel <= 64, "parallel", std::to_string(parallel), "must be in [1, 64]");
   ConfigCheck(smoothing >= 1, "smoothing", std::to_string(smoothing), "must be >= 1");
   ConfigCheck(!methods.empty(), "methods", "[]", "needs at least one method");
   ConfigCheck(!stages.empty(), "stages", "[]", "needs at least one stage");

@@ -58,7 +58,7 @@ struct ExperimentOptions {
   std::string resume;
 };
 
-// trackgym experiment: the grid of an ExperimentSpec, one training at a time.
+// trackgym experiment: the grid of an ExperimentSpec, its `parallel` trainings at a time.
 class ExperimentApp : public Application {
  public:
   explicit ExperimentApp(const ExperimentOptions& o) : runner_(Prepare(o), SelfPath()) {}

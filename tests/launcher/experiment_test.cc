@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 
 #include "child_process.h"
@@ -156,6 +157,59 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
   }
 }
 
+// `parallel: 2` trains both chains at once, each writing to its own log; SIGTERM stops both with their final
+// checkpoints, and a resume finishes both.
+TEST_F(ExperimentTest, ParallelChainsTrainSideBySideStopTogetherAndResume) {
+  WriteFile(spec_, "seeds: [3]\nactors: 1\nparallel: 2\nkeep_replay: false\n"
+                   "stages:\n  - {name: basic, config: basic.yaml, max_episodes: 120, duration: 4m}\n"
+                   "evaluation: {episodes: 2, seed: 1000000}\n"
+                   "methods:\n  - {name: DD, set: [learner.algorithm=double_dueling]}\n"
+                   "  - {name: CNN, set: [learner.algorithm=dqn_cnn, env.reward.kind=no_cascade]}\n");
+  const auto shm_before = launcher::FastDdsShmFiles();
+  auto first = Launch("experiment " + spec_ + " --dir " + out_, dir_.path() + "/first.out");
+  const auto training = [&](const char* method) {
+    return fs::exists(Run(method, "basic") + "/config.yaml") && !fs::exists(Run(method, "basic") + "/DONE");
+  };
+  // Both train at once, and both have learned (a checkpoint to resume from) before they are stopped.
+  ASSERT_TRUE(PollUntil([&] { return training("DD") && training("CNN"); }, 120s))
+      << ReadTextFile(dir_.path() + "/first.out");
+  const auto learned = [&](const char* method) {
+    static const std::regex kUpdated("\"updates\":[1-9]");
+    return std::regex_search(ReadTextFile(Run(method, "basic") + "/metrics.jsonl"), kUpdated);
+  };
+  ASSERT_TRUE(PollUntil([&] { return learned("DD") && learned("CNN"); }, 120s))
+      << ReadTextFile(dir_.path() + "/first.out");
+  ASSERT_TRUE(training("DD") && training("CNN")) << "the stages are long enough to be stopped in the middle";
+  first->Signal(SIGTERM);
+  const auto stopped = first->Wait(90s);
+  ASSERT_TRUE(stopped.has_value()) << ReadTextFile(dir_.path() + "/first.out");
+  EXPECT_EQ(*stopped, 130) << ReadTextFile(dir_.path() + "/first.out");
+  for (const char* method : {"DD", "CNN"}) {
+    EXPECT_FALSE(fs::exists(Run(method, "basic") + "/DONE")) << method;
+    EXPECT_FALSE(fs::is_empty(Run(method, "basic") + "/checkpoints")) << method << ": no final checkpoint";
+    // Side by side, each training's output is in its own log, not the runner's.
+    const std::string log = ReadTextFile(out_ + "/runs/" + method + "/seed-3/basic.log");
+    EXPECT_NE(log.find("trackgym train: 1 actors"), std::string::npos) << method << "\n" << log;
+  }
+  EXPECT_EQ(ReadTextFile(dir_.path() + "/first.out").find("trackgym train: 1 actors"), std::string::npos);
+
+  auto resumed = Launch("experiment --resume " + out_, dir_.path() + "/resumed.out");
+  const auto code = resumed->Wait(300s);
+  const std::string out = ReadTextFile(dir_.path() + "/resumed.out");
+  ASSERT_TRUE(code.has_value()) << out;
+  ASSERT_EQ(*code, 0) << out;
+  EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kExperiment), std::vector<std::string>{});
+  const std::string table = ReadTextFile(out_ + "/table.md");
+  for (const char* method : {"DD", "CNN"}) {
+    EXPECT_TRUE(fs::exists(Run(method, "basic") + "/DONE")) << method;
+    EXPECT_NE(table.find(std::string("| 120 | ") + method + " | "), std::string::npos) << table;
+    const std::string log = ReadTextFile(out_ + "/runs/" + method + "/seed-3/basic.log");
+    const size_t first_start = log.find("trackgym train: 1 actors");
+    EXPECT_NE(log.find("trackgym train: 1 actors", first_start + 1), std::string::npos)
+        << method << ": the resumed training appends to the same log\n" << log;
+  }
+}
+
 TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
   const auto error = [&](const std::string& text) {
     WriteFile(spec_, text);
@@ -178,6 +232,9 @@ TEST_F(ExperimentTest, SpecErrorsNameTheKeyAndTheFile) {
   EXPECT_NE(out.find("above max_episodes"), std::string::npos) << out;
   out = error("methods:\n  - {name: A, set: [learner.gama=0.9]}\n" + stage);
   EXPECT_NE(out.find("learner.gama"), std::string::npos) << out;
+  out = error("parallel: 0\nmethods:\n  - {name: A}\n" + stage);
+  EXPECT_NE(out.find("parallel"), std::string::npos) << out;
+  EXPECT_NE(out.find("must be in [1, 64]"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(out_ + "/spec.yaml")) << "nothing started";
 }
 
@@ -238,6 +295,7 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
   EXPECT_EQ(spec.methods[0].name, "Dueling_Double_Ours");
   ASSERT_EQ(spec.stages.size(), 3u);
   EXPECT_FALSE(spec.keep_replay);
+  EXPECT_EQ(spec.parallel, 2);
   const auto config = [&](size_t stage) {
     return launcher::ExperimentRunConfig(spec, spec.methods[0], spec.stages[stage], 1,
                                          stage == 0 ? "" : "checkpoint-of-" + spec.stages[stage - 1].name);
@@ -279,6 +337,8 @@ TEST_F(ExperimentTest, TheShippedTableISpecLoadsAsDocumented) {
     // Every stage reads the range rate, so the network the basic stage trains is the one the others load.
     EXPECT_TRUE(stage->env.observation.range_rate);
     EXPECT_EQ(stage->model.vector_dim, sim::kFlightReadings + 1);
+    // Two runs side by side, one learner thread each.
+    EXPECT_EQ(stage->learner.threads, 1);
   }
   EXPECT_EQ(basic.env.max_steps, 100);
   EXPECT_EQ(wide.env.max_steps, complex.env.max_steps);

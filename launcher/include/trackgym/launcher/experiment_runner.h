@@ -1,9 +1,16 @@
 #pragma once
-// ExperimentRunner: runs the grid of an ExperimentSpec in DIR, one
-// `trackgym train` at a time — method by method in the spec's order (so that
+// ExperimentRunner: runs the grid of an ExperimentSpec in DIR, `trackgym
+// train` by `trackgym train` — method by method in the spec's order (so that
 // an experiment cut short has whole rows), each method's seeds in turn, each
-// seed's stages in order — then evaluates every mark checkpoint of the run
+// seed's stages in order — and after each run evaluates its mark checkpoints
 // greedily on the run's own scene and rewrites DIR's table and figures.
+//
+// The spec's `parallel` chains (one method and seed's stages, in order) train
+// at once, each its own cluster, the first `parallel` chains of that order
+// first; side by side their output goes to DIR/runs/METHOD/seed-N/STAGE.log,
+// and the runner prints each one's latest progress line every minute. A
+// run's evaluation blocks the runner (not the other trainings) for its
+// minutes. A failed run stops the others (with their final checkpoints).
 //
 // DIR/spec.yaml is the spec as loaded (absolute paths), so that Resume() needs
 // nothing else. A run is done when its directory holds DONE (written after
@@ -15,13 +22,14 @@
 // replay checkpoints and experience log (inside its directory) are deleted
 // once DONE is written, and on every resume.
 //
-// Run() blocks for the whole grid; Stop() (any thread) sends the running
-// `trackgym train` one SIGTERM, so that it stops with its final checkpoints,
-// and Run() then returns kStopped. The child runs in its own process group
-// and gets SIGTERM if this process dies.
+// Run() blocks for the whole grid; Stop() (any thread) sends every running
+// `trackgym train` one SIGTERM, so that they stop with their final
+// checkpoints, and Run() then returns kStopped once all have exited. Each
+// child runs in its own process group and gets SIGTERM if this process dies.
 
 #include <atomic>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "trackgym/launcher/experiment_spec.h"
@@ -53,10 +61,28 @@ class ExperimentRunner {
     const ExperimentStage* stage;
     std::string dir;
   };
+  // A chain's training: its runs are grid[chains[chain][position...]].
+  struct Training {
+    size_t chain;
+    size_t position;
+    size_t run;  // the grid index of the run being trained
+    int pid;
+    bool signalled;  // sent its one SIGTERM
+  };
   std::vector<GridRun> Grid() const;
-  int Train(const GridRun& run);
+  // The grid's indices, grouped by method and seed (each group in stage order).
+  static std::vector<std::vector<size_t>> Chains(const std::vector<GridRun>& grid);
+  // Forks `trackgym train` for `run` (a new run, or --resume of an
+  // interrupted one); its pid, or -1 (the message on stderr).
+  int StartTraining(const GridRun& run);
+  // kDone when the training exited 0 with its final mark checkpoint.
+  int TrainingResult(const GridRun& run, int exit_code) const;
+  // Blocks until one of `trainings` exits: its index and exit code. On
+  // Stop(), or with `stop_all`, sends each one SIGTERM (once) first.
+  std::pair<size_t, int> WaitForAny(std::vector<Training>& trainings, bool stop_all,
+                                    const std::vector<GridRun>& grid);
+  std::string TrainingLog(const GridRun& run) const;
   int Evaluate(const GridRun& run);
-  int WaitFor(int pid);
   // Deletes a done run's replay data unless the spec keeps it.
   void DiscardReplayData(const GridRun& run) const;
   void Report() const;

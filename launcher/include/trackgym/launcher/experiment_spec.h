@@ -76,6 +76,11 @@ struct ExperimentEvaluation {
 struct ExperimentSpec {
   std::vector<uint64_t> seeds{1};
   int actors = 0;            // per run; 0: trackgym train's default (one per core)
+  // Chains (one method and seed's stages) trained at once, each a whole
+  // cluster; may be changed in DIR/spec.yaml between resumes. On 2 cores two
+  // learners at learner.threads 1 make 1.5x the updates/s of one at 2
+  // (docs/learner.md, "Runs side by side").
+  int parallel = 1;
   int smoothing = 100;       // episodes in the figures' moving averages
   // false: a done run's replay checkpoints and experience log are deleted
   // (they serve only to resume it; ~2.5 GB per run of experiments/table1.yaml).
@@ -87,6 +92,7 @@ struct ExperimentSpec {
   template <typename A> void Serialize(A* a) {
     a->Visit("seeds", &seeds);
     a->Visit("actors", &actors);
+    a->Visit("parallel", &parallel);
     a->Visit("smoothing", &smoothing);
     a->Visit("keep_replay", &keep_replay);
     a->Visit("methods", &methods);
