@@ -107,8 +107,12 @@ std::string RunsSection(const ExperimentSpec& spec, const std::string& dir) {
         std::vector<MarkEvaluation> marks;
         if (!ReadMarkEvaluations(run_dir + "/marks.csv", &marks).ok() || marks.empty()) continue;
         if (runs++ == 0) {
-          md << "\n## Runs\n\nTraining time: wall clock of the learner, summed over resumes.\n\n"
-             << "| Method | Seed | Stage | Episodes | Updates | Training time |\n| --- | --- | --- | --- | --- | --- |\n";
+          md << "\n## Runs\n\nTraining time: wall clock of the learner, summed over resumes.";
+          if (spec.parallel > 1) {
+            md << " Up to " << spec.parallel << " runs trained at once (`parallel`), sharing the machine: the total"
+               << " adds their overlapping times, so the experiment took less wall clock than it.";
+          }
+          md << "\n\n| Method | Seed | Stage | Episodes | Updates | Training time |\n| --- | --- | --- | --- | --- | --- |\n";
         }
         const double seconds = RunTrainSeconds(run_dir);
         total += seconds;

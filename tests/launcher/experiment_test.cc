@@ -135,6 +135,7 @@ TEST_F(ExperimentTest, TinyGridRunsTabulatesTransfersAndResumesAfterSigkill) {
   }
   EXPECT_NE(table.find("\nTotal: "), std::string::npos) << table;
   EXPECT_EQ(table.find("without a recorded time"), std::string::npos) << table;
+  EXPECT_EQ(table.find("trained at once"), std::string::npos) << "one run at a time\n" << table;
   for (const char* method : {"DD", "CNN"}) {
     for (const char* stage : {"basic", "complex"}) {
       EXPECT_GT(launcher::RunTrainSeconds(Run(method, stage)), 0) << method << stage;
@@ -200,9 +201,12 @@ TEST_F(ExperimentTest, ParallelChainsTrainSideBySideStopTogetherAndResume) {
   ASSERT_EQ(*code, 0) << out;
   EXPECT_EQ(LeftBehindShmFiles(shm_before, domains::kExperiment), std::vector<std::string>{});
   const std::string table = ReadTextFile(out_ + "/table.md");
+  EXPECT_NE(table.find("Up to 2 runs trained at once"), std::string::npos) << "the total is not the wall clock\n"
+                                                                           << table;
   for (const char* method : {"DD", "CNN"}) {
     EXPECT_TRUE(fs::exists(Run(method, "basic") + "/DONE")) << method;
     EXPECT_NE(table.find(std::string("| 120 | ") + method + " | "), std::string::npos) << table;
+    EXPECT_NE(table.find(std::string("| ") + method + " | 3 | basic | 120 | "), std::string::npos) << table;
     const std::string log = ReadTextFile(out_ + "/runs/" + method + "/seed-3/basic.log");
     const size_t first_start = log.find("trackgym train: 1 actors");
     EXPECT_NE(log.find("trackgym train: 1 actors", first_start + 1), std::string::npos)
