@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "trackgym/common/checkpoint_directory.h"
 #include "trackgym/common/deadline.h"
+#include "trackgym/common/durable_file.h"
 #include "trackgym/common/process_status.h"
 #include "trackgym/learner/batch_builder.h"
 #include "trackgym/learner/r2d2_learner.h"
@@ -126,6 +128,7 @@ void LearnerService::InitialWeights() {
 bool LearnerService::Resume() {
   if (CompleteCheckpoints(checkpoint_dir_, kCheckpointMarker).empty()) {
     spdlog::warn("--resume: no checkpoint in {}; starting fresh", checkpoint_dir_);
+    KeepCountedEpisodeRows();
     return false;
   }
   Status refused;
@@ -139,12 +142,35 @@ bool LearnerService::Resume() {
                                     config_.curriculum_max_level, static_cast<uint64_t>(state.episodes));
     episodes_ = state.episodes;
     earlier_train_seconds_ = state.train_seconds;
+    KeepCountedEpisodeRows();
   } else if (s.code() != StatusCode::kNotFound) {
     throw std::runtime_error("--resume: " + s.ToString());
   }
   spdlog::info("resumed from {} (update {}, episode {}, curriculum level {})", latest, learner_->updates(),
                episodes_, curriculum_.level());
   return true;
+}
+
+void LearnerService::KeepCountedEpisodeRows() const {
+  const std::string path = run_dir_ + "/episodes.csv";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  std::string kept, line;
+  int64_t rows = -1;  // the header is not an episode
+  while (rows < episodes_ && std::getline(in, line)) {
+    kept += line + '\n';
+    ++rows;
+  }
+  if (!std::getline(in, line)) return;  // nothing past the count
+  int64_t dropped = 1;
+  while (std::getline(in, line)) ++dropped;
+  in.close();
+  if (Status s = ReplaceFileAtomically(path, kept); !s.ok()) {
+    throw std::runtime_error("--resume: " + s.ToString());
+  }
+  spdlog::warn("--resume: dropped the last {} rows of {}: episodes past the checkpoint resumed from, whose learning "
+               "was lost; the run counts on from episode {}",
+               dropped, path, episodes_);
 }
 
 void LearnerService::PublishWeights() {

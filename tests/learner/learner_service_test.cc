@@ -352,6 +352,40 @@ TEST_F(LearnerServiceTest, TheTrainingTimeIsSummedOverResumes) {
   EXPECT_LT(second.train_seconds, first.train_seconds + 60);
 }
 
+// A run killed after its last checkpoint had recorded episodes whose learning was lost; its resume counts on
+// from the checkpoint, so those rows go and row N stays the run's episode N. Without a checkpoint to resume the
+// run starts over, and so does the file.
+TEST_F(LearnerServiceTest, AResumeDropsTheEpisodeRowsPastWhatItResumesFrom) {
+  ExpectLogContaining("dropped the last 2 rows");
+  ExpectLogContaining("dropped the last 3 rows");
+  ExpectLogContaining("no checkpoint");
+  run::RunConfig config = SampleModelConfig();
+  {
+    InProcessLink link;
+    LearnerService service(run::LearnerSections(config), dir_.path(), false, &link);
+    for (uint64_t i = 0; i < 3; ++i) link.Feed(Episode(i, true));
+    link.Feed(BatchForTheLearner(0));
+    RunFor(service, 400ms);
+    ASSERT_EQ(service.learner().updates(), 1);
+    ASSERT_EQ(service.episodes(), 3);
+  }
+  const std::string path = dir_.path() + "/episodes.csv";
+  const std::string counted = testing::ReadTextFile(path);
+  ASSERT_EQ(std::count(counted.begin(), counted.end(), '\n'), 1 + 3) << counted;
+  std::ofstream(path, std::ios::app) << "9.5,1,77,-3,15,0,collision,0,2,0\n9.9,1,78,-3,15,0,collision,0,2,0\n";
+  {
+    InProcessLink link;
+    LearnerService resumed(run::LearnerSections(config), dir_.path(), true, &link);
+    EXPECT_EQ(resumed.episodes(), 3);
+    EXPECT_EQ(testing::ReadTextFile(path), counted);
+  }
+  fs::remove_all(dir_.path() + "/checkpoints");
+  InProcessLink link;
+  LearnerService fresh(run::LearnerSections(config), dir_.path(), true, &link);
+  EXPECT_EQ(fresh.episodes(), 0);
+  EXPECT_EQ(testing::ReadTextFile(path), counted.substr(0, counted.find('\n') + 1)) << "the header alone";
+}
+
 TEST_F(LearnerServiceTest, AResumeRefusesATrainingStateThatDoesNotParse) {
   run::RunConfig config = SampleModelConfig();
   config.training.max_updates = 1;

@@ -79,6 +79,12 @@ class LearnerService {
   bool Finished() const;
   void InitialWeights();
   bool Resume();
+  // A resumed run counts on from the episodes of its training state (0 when
+  // there was no checkpoint to resume): rows of episodes.csv past that count
+  // recorded episodes whose learning was lost with the process, and are
+  // dropped, so that row N is episode N of the run. Throws when the file
+  // cannot be rewritten.
+  void KeepCountedEpisodeRows() const;
   uint64_t WeightsVersion() const;
   void PublishWeights();
   void PublishCurriculum();
