@@ -76,6 +76,13 @@ learner:
   # AMX-BF16: 1.6x the updates/s of float32), float32 elsewhere (emulated
   # bfloat16 ran 18x slower than float32 on an AVX2 CPU; docs/learner.md).
   precision: auto
+  # One intra-op thread: the actors (one per core) share the 2 cores with
+  # the learner, and a second thread's share of every parallel region waits
+  # for one. A cluster of this preset made 9.18 updates/s with 1 thread
+  # against 7.80 with 2, the complex stage 8.72 against 6.97 (quiet machine,
+  # bench/learner_threads.sh; docs/learner.md, "Runs side by side"). A
+  # learner with cores of its own (another host) wants more.
+  threads: 1
 actor:
   # With the launcher's default 2 actors, Ape-X's alpha of 7 gives ε = 0.4
   # and 0.0007; alpha 3 gives 0.4 and 0.026.

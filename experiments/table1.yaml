@@ -41,7 +41,7 @@ seeds: [1, 2]
 keep_replay: false
 actors: 2
 # Two runs (both seeds of a method) train at once, each learner on one
-# intra-op thread (learner.threads=1 in every stage): on this 2-core machine
+# intra-op thread (the basic preset's learner.threads): on this 2-core machine
 # that made 10.5 updates/s in all, against 7.0 for one run with 2 threads
 # and 8.7 for one with 1 (bench/learner_threads.sh on the complex stage;
 # docs/learner.md, "Runs side by side"). Speed only: the updates per episode
@@ -51,7 +51,6 @@ smoothing: 100
 stages:
   - name: basic
     config: ../configs/basic.yaml
-    set: [learner.threads=1]
     max_episodes: 15000
   # The complex task's geometry in the open basic scene: the target starts
   # 6-15 m away within 45° of the heading and ±1 m of the agent's altitude,
@@ -95,7 +94,7 @@ stages:
   # 17% (docs/table1.md, v7).
   - name: basic_wide
     config: ../configs/basic.yaml
-    set: [learner.threads=1, training.curriculum.enabled=true, training.curriculum.success_threshold=0.4, training.curriculum.window=200,
+    set: [training.curriculum.enabled=true, training.curriculum.success_threshold=0.4, training.curriculum.window=200,
           "training.curriculum.raise_by_episodes=[1250, 2500, 3750, 5000, 6250, 7500]", training.evaluation.level=6,
           env.curriculum.max_level=6, env.curriculum.min_distance_step=2.5, env.curriculum.distance_step=2.5,
           env.curriculum.bearing_step_deg=15, env.curriculum.altitude_step=0.5, env.camera.supersampling=4,
@@ -114,7 +113,7 @@ stages:
   # for time; a method's own set wins over a stage's.
   - name: complex
     config: ../configs/complex.yaml
-    set: [learner.threads=1, replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5,
+    set: [replay.table.samples_per_insert=8, replay.table.min_size_to_sample=2000, actor.lower_level_share=0.5,
           learner.learning_rate=5e-5, learner.learning_rate_final=5e-5, env.reward.step_cost=0.5]
     init_from: basic_wide
     max_episodes: 4500
